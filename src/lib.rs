@@ -1,0 +1,12 @@
+//! vehicle.fmu: the ME-565 "Simulation 4" vehicle model (2-DoF yaw plane and 3-DoF with sprung-mass
+//! roll) as an FMI 2.0 co-simulation FMU.
+//!
+//! Three layers, calls flowing one way: [`fmi::ffi`] (the C ABI, the only `unsafe`) →
+//! [`fmi::instance`] (the safe FMI instance and its state machine) → [`model`] (pure physics).
+//! [`fmi::variables`] is the single table of the interface; [`description`] generates the model
+//! description and the HTML documentation from it.
+#![deny(unsafe_code)]
+
+pub mod description;
+pub mod fmi;
+pub mod model;

@@ -1,0 +1,126 @@
+//! Closed-form analysis of the linear model (SPEC §4) and its state matrices and eigenvalues.
+
+use nalgebra::{Complex, Matrix2, SMatrix, SVector};
+
+use super::equations::{State, Vehicle, N_LINEAR, R, V};
+
+/// State matrix F and input vector G of the linear part [v, r, p, φ, ψ]: ż = F·z + G·δ.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct LinearSystem {
+    /// State matrix, 1/s.
+    pub f: SMatrix<f64, N_LINEAR, N_LINEAR>,
+    /// Steer input column.
+    pub g: SVector<f64, N_LINEAR>,
+}
+
+/// The closed-form handling quantities of SPEC §4 for one vehicle.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Handling {
+    /// Understeer gradient of the 2-DoF model K_u = −m·Cb/(C1·C2·l2), rad·s²/m.
+    pub k_u: f64,
+    /// Understeer gradient with roll steer K_us (= K_u in 2-DoF), rad·s²/m.
+    pub k_us: f64,
+    /// Roll gradient dφ/da_y = m_s·h/Kφ (0 in 2-DoF), rad·s²/m.
+    pub roll_gradient: f64,
+    /// Characteristic speed sqrt(l2/K_us) when K_us > 0, else 0, m/s.
+    pub u_char: f64,
+    /// Critical speed sqrt(−l2/K_us) when K_us < 0, else 0, m/s.
+    pub u_crit: f64,
+    wheelbase: f64,
+}
+
+impl Handling {
+    /// The closed form at the static-load stiffnesses (SPEC §4).
+    pub fn new(vehicle: &Vehicle) -> Self {
+        let p = vehicle.params();
+        let c = vehicle.static_stiffness();
+        let wheelbase = p.wheelbase();
+        let cb = p.x1 * c.c1 + p.x2 * c.c2;
+        let k_u = -p.m * cb / (c.c1 * c.c2 * wheelbase);
+        let roll_gradient = if p.roll_dof { p.m_s * p.h / p.net_roll_stiffness() } else { 0.0 };
+        // Roll steer adds (ε2 − ε1)·dφ/da_y: the axles steer with the roll the lateral acceleration causes.
+        let k_us = k_u + (p.eps2 - p.eps1) * roll_gradient;
+        let u_char = if k_us > 0.0 { (wheelbase / k_us).sqrt() } else { 0.0 };
+        let u_crit = if k_us < 0.0 { (-wheelbase / k_us).sqrt() } else { 0.0 };
+        Self { k_u, k_us, roll_gradient, u_char, u_crit, wheelbase }
+    }
+
+    /// The denominator l2 + K_us·u² of the steady-state gains: ≤ 0 beyond the critical speed.
+    pub fn gain_denominator(&self, u: f64) -> f64 {
+        self.wheelbase + self.k_us * u * u
+    }
+
+    /// Steady-state yaw-rate gain r/δ = u/(l2 + K_us·u²), 1/s; `None` beyond the critical speed.
+    pub fn yaw_gain_ss(&self, u: f64) -> Option<f64> {
+        let denominator = self.gain_denominator(u);
+        (denominator > 0.0).then(|| u / denominator)
+    }
+
+    /// Road-wheel steer for a circle of radius R at speed u: δ = (l2 + K_us·u²)/R, rad.
+    pub fn steer_for_circle(&self, u: f64, radius: f64) -> f64 {
+        self.gain_denominator(u) / radius
+    }
+}
+
+/// The linear system at speed u with the static-load stiffnesses. The matrices are read off the
+/// equations themselves (they are linear in z and δ at fixed stiffness), so there is one source
+/// of the physics.
+pub fn linear_system(vehicle: &Vehicle, u: f64) -> LinearSystem {
+    let mut f = SMatrix::<f64, N_LINEAR, N_LINEAR>::zeros();
+    for j in 0..N_LINEAR {
+        let mut z = State::zeros();
+        z[j] = 1.0;
+        let dz = vehicle.linear_derivative(&z, 0.0, u);
+        f.set_column(j, &dz.fixed_rows::<N_LINEAR>(0));
+    }
+    let g = vehicle.linear_derivative(&State::zeros(), 1.0, u).fixed_rows::<N_LINEAR>(0).into_owned();
+    LinearSystem { f, g }
+}
+
+/// Visits the eigenvalues of the dynamic states at speed u: [v, r] in 2-DoF, [v, r, p, φ] in 3-DoF
+/// (ψ only integrates r and would add a zero eigenvalue). Fixed-size, no allocation.
+fn visit_eigenvalues(vehicle: &Vehicle, u: f64, mut visit: impl FnMut(Complex<f64>)) {
+    let f = linear_system(vehicle, u).f;
+    if vehicle.params().roll_dof {
+        f.fixed_view::<4, 4>(V, V).into_owned().complex_eigenvalues().iter().for_each(|&l| visit(l));
+    } else {
+        f.fixed_view::<2, 2>(V, V).into_owned().complex_eigenvalues().iter().for_each(|&l| visit(l));
+    }
+}
+
+/// Eigenvalues of the linear model's dynamic states at speed u, 1/s.
+pub fn eigenvalues(vehicle: &Vehicle, u: f64) -> Vec<Complex<f64>> {
+    let mut all = Vec::with_capacity(4);
+    visit_eigenvalues(vehicle, u, |l| all.push(l));
+    all
+}
+
+/// Largest real part of the eigenvalues at speed u (negative: stable), 1/s.
+pub fn max_eigenvalue_real_part(vehicle: &Vehicle, u: f64) -> f64 {
+    let mut largest = f64::NEG_INFINITY;
+    visit_eigenvalues(vehicle, u, |l| largest = largest.max(l.re));
+    largest
+}
+
+/// The 2-DoF system in the report's β–r form (β = v/u): [β̇, ṙ] = A·[β, r] + B·δ.
+pub fn beta_r_matrix(vehicle: &Vehicle, u: f64) -> Matrix2<f64> {
+    let f = linear_system(vehicle, u).f;
+    Matrix2::new(f[(V, V)], f[(V, R)] / u, f[(R, V)] * u, f[(R, R)])
+}
+
+/// The steady state of the linear model for constant δ at speed u: solves F·z = −G·δ over the
+/// dynamic states (SPEC §7). Returns [v, r, p, φ]; `None` if F is singular.
+pub fn equilibrium(vehicle: &Vehicle, u: f64, delta: f64) -> Option<[f64; 4]> {
+    let system = linear_system(vehicle, u);
+    let rhs = -system.g * delta;
+    let mut z = [0.0; 4];
+    if vehicle.params().roll_dof {
+        let solution = system.f.fixed_view::<4, 4>(V, V).into_owned().lu().solve(&rhs.fixed_rows::<4>(V).into_owned())?;
+        z.copy_from_slice(solution.as_slice());
+    } else {
+        let solution = system.f.fixed_view::<2, 2>(V, V).into_owned().lu().solve(&rhs.fixed_rows::<2>(V).into_owned())?;
+        z[V] = solution[0];
+        z[R] = solution[1];
+    }
+    Some(z)
+}

@@ -1,0 +1,188 @@
+//! The equations of motion of SPEC §2: 3-DoF (v, r, p, φ) and 2-DoF (roll locked), plus the path.
+
+use nalgebra::{Matrix3, SVector, Vector3};
+
+use super::parameters::Parameters;
+use super::tires::{self, AxleStiffness, TireLoads};
+use super::validity::RuleViolation;
+
+/// Number of states: v, r, p, φ, ψ, X, Y.
+pub const N_STATES: usize = 7;
+/// Number of states of the linear part (everything but the global position X, Y).
+pub const N_LINEAR: usize = 5;
+
+/// Index of the lateral velocity v in a state vector.
+pub const V: usize = 0;
+/// Index of the yaw rate r.
+pub const R: usize = 1;
+/// Index of the roll rate p.
+pub const P: usize = 2;
+/// Index of the roll angle φ.
+pub const PHI: usize = 3;
+/// Index of the heading ψ.
+pub const PSI: usize = 4;
+/// Index of the global position X.
+pub const X: usize = 5;
+/// Index of the global position Y.
+pub const Y: usize = 6;
+
+/// The full state [v, r, p, φ, ψ, X, Y].
+pub type State = SVector<f64, N_STATES>;
+
+/// The axle forces and loads behind one evaluation of the equations.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct AxleForces {
+    /// Tire vertical loads.
+    pub loads: TireLoads,
+    /// Axle cornering stiffnesses at those loads.
+    pub stiffness: AxleStiffness,
+    /// Front axle attack angle δ + ε1·φ − (v + x1·r)/u, rad.
+    pub alpha1: f64,
+    /// Rear axle attack angle ε2·φ − (v + x2·r)/u, rad.
+    pub alpha2: f64,
+    /// Front axle lateral force, N.
+    pub fy1: f64,
+    /// Rear axle lateral force, N.
+    pub fy2: f64,
+}
+
+/// A validated parameter set with the quantities the equations need precomputed.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Vehicle {
+    params: Parameters,
+    /// M⁻¹ of the 3-DoF mass matrix (SPEC §2); unused in 2-DoF.
+    mass_inverse: Matrix3<f64>,
+    k_phi: f64,
+    d_phi: f64,
+    static_stiffness: AxleStiffness,
+}
+
+impl Vehicle {
+    /// Validates the parameters (SPEC §8) and precomputes the mass-matrix inverse.
+    pub fn new(params: &Parameters) -> Result<Self, RuleViolation> {
+        params.validate()?;
+        let p = params;
+        let coupling = p.m_s * p.h;
+        let mass = Matrix3::new(
+            p.m, 0.0, -coupling,
+            0.0, p.i_z, -coupling * p.c,
+            -coupling, -coupling * p.c, p.i_x + p.m_s * p.h * p.h,
+        );
+        // Positive definiteness was validated, so the inverse exists (identity only for 2-DoF,
+        // where the roll rule is not checked and M is never used).
+        let mass_inverse = mass.try_inverse().unwrap_or_else(Matrix3::identity);
+        let static_stiffness = tires::axle_stiffness(p, &tires::static_loads(p));
+        Ok(Self {
+            params: p.clone(),
+            mass_inverse,
+            k_phi: p.net_roll_stiffness(),
+            d_phi: p.net_roll_damping(),
+            static_stiffness,
+        })
+    }
+
+    /// The parameters this vehicle was built from.
+    pub fn params(&self) -> &Parameters {
+        &self.params
+    }
+
+    /// Axle stiffnesses at the static loads (the linear model's C1, C2).
+    pub fn static_stiffness(&self) -> AxleStiffness {
+        self.static_stiffness
+    }
+
+    /// Whether the equations are linear in the state: true unless the tire stiffness follows loads
+    /// that move with the roll (load-dependent tires in the 3-DoF model).
+    pub fn is_linear(&self) -> bool {
+        !(self.params.load_dependent_tires && self.params.roll_dof)
+    }
+
+    /// Tire loads, stiffnesses, attack angles and axle forces at state `z`, steer δ, speed u.
+    pub fn axle_forces(&self, z: &State, delta: f64, u: f64) -> AxleForces {
+        let p = &self.params;
+        let loads = tires::tire_loads(p, z[PHI], z[P]);
+        let stiffness = if self.is_linear() { self.static_stiffness } else { tires::axle_stiffness(p, &loads) };
+        self.forces_with(z, delta, u, loads, stiffness)
+    }
+
+    fn forces_with(&self, z: &State, delta: f64, u: f64, loads: TireLoads, stiffness: AxleStiffness) -> AxleForces {
+        let p = &self.params;
+        let alpha1 = delta + p.eps1 * z[PHI] - (z[V] + p.x1 * z[R]) / u;
+        let alpha2 = p.eps2 * z[PHI] - (z[V] + p.x2 * z[R]) / u;
+        AxleForces { loads, stiffness, alpha1, alpha2, fy1: stiffness.c1 * alpha1, fy2: stiffness.c2 * alpha2 }
+    }
+
+    /// Time derivative of the full state (SPEC §2), with the tire stiffness at the current loads.
+    pub fn derivative(&self, z: &State, delta: f64, u: f64) -> State {
+        let forces = self.axle_forces(z, delta, u);
+        self.derivative_with(z, u, &forces)
+    }
+
+    /// Time derivative of the full state with the tire stiffness held at its static value: the
+    /// linear model whose matrices `analysis` and the exact integrator use.
+    pub fn linear_derivative(&self, z: &State, delta: f64, u: f64) -> State {
+        let loads = tires::static_loads(&self.params);
+        let forces = self.forces_with(z, delta, u, loads, self.static_stiffness);
+        self.derivative_with(z, u, &forces)
+    }
+
+    fn derivative_with(&self, z: &State, u: f64, f: &AxleForces) -> State {
+        let p = &self.params;
+        let (v, r, roll_rate, phi, psi) = (z[V], z[R], z[P], z[PHI], z[PSI]);
+        // Right-hand sides of the lateral, yaw and roll equations (SPEC §2, report part 2 eqs. 1–3).
+        let lateral = f.fy1 + f.fy2 - p.m * u * r;
+        let yaw = p.x1 * f.fy1 + p.x2 * f.fy2;
+        let mut dz = State::zeros();
+        if p.roll_dof {
+            let roll = p.m_s * p.h * u * r - self.d_phi * roll_rate - self.k_phi * phi;
+            let accel = self.mass_inverse * Vector3::new(lateral, yaw, roll);
+            dz[V] = accel[0];
+            dz[R] = accel[1];
+            dz[P] = accel[2];
+            dz[PHI] = roll_rate;
+        } else {
+            dz[V] = lateral / p.m;
+            dz[R] = yaw / p.i_z;
+        }
+        dz[PSI] = r;
+        let (sin_psi, cos_psi) = psi.sin_cos();
+        dz[X] = u * cos_psi - v * sin_psi;
+        dz[Y] = u * sin_psi + v * cos_psi;
+        dz
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn lateral_acceleration_row_matches_the_force_balance() {
+        // m·v̇ − m_s·h·ṗ = Fy1 + Fy2 − m·u·r (SPEC §2 first row of M and A).
+        let vehicle = Vehicle::new(&Parameters::default()).unwrap();
+        let p = vehicle.params().clone();
+        let mut z = State::zeros();
+        z[V] = 0.3;
+        z[R] = 0.1;
+        z[P] = 0.02;
+        z[PHI] = -0.01;
+        let (delta, u) = (0.02, 20.0);
+        let dz = vehicle.derivative(&z, delta, u);
+        let f = vehicle.axle_forces(&z, delta, u);
+        let lhs = p.m * dz[V] - p.m_s * p.h * dz[P];
+        assert!((lhs - (f.fy1 + f.fy2 - p.m * u * z[R])).abs() < 1e-9 * lhs.abs().max(1.0));
+        let yaw = p.i_z * dz[R] - p.m_s * p.h * p.c * dz[P];
+        assert!((yaw - (p.x1 * f.fy1 + p.x2 * f.fy2)).abs() < 1e-9 * yaw.abs().max(1.0));
+        assert_eq!(dz[PHI], z[P]);
+    }
+
+    #[test]
+    fn two_dof_keeps_roll_locked() {
+        let vehicle = Vehicle::new(&Parameters { roll_dof: false, ..Parameters::default() }).unwrap();
+        let mut z = State::zeros();
+        z[V] = 0.3;
+        z[R] = 0.1;
+        let dz = vehicle.derivative(&z, 0.05, 20.0);
+        assert_eq!((dz[P], dz[PHI]), (0.0, 0.0));
+    }
+}

@@ -1,0 +1,16 @@
+//! The vehicle model: pure, safe Rust with no FFI. Parameters and their validity, the equations
+//! of motion, tires, maneuvers, closed-form analysis, integration and the running simulation.
+
+pub mod analysis;
+pub mod equations;
+pub mod integration;
+pub mod maneuver;
+pub mod outputs;
+pub mod parameters;
+pub mod simulation;
+pub mod tires;
+pub mod units;
+pub mod validity;
+
+#[cfg(test)]
+mod tests;

@@ -1,0 +1,119 @@
+//! The validity rules of SPEC §8: what a parameter set or an input must satisfy before the model runs.
+
+use std::fmt;
+
+use super::parameters::{LoadTransfer, Parameters, RealParameter};
+use super::tires;
+
+/// Minimum forward speed, m/s: the equations have 1/u terms (SPEC §8).
+pub const MIN_SPEED: f64 = 1.0;
+
+/// A value that breaks a validity rule: which variable(s), the offending value, and the rule.
+#[derive(Clone, Debug, PartialEq)]
+pub struct RuleViolation {
+    /// The interface name(s) of the variable(s) the rule involves.
+    pub variables: &'static str,
+    /// The value that breaks the rule (for a combined rule, the combination's value).
+    pub value: f64,
+    /// The rule in words.
+    pub rule: String,
+}
+
+impl fmt::Display for RuleViolation {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "{} = {}: {}", self.variables, self.value, self.rule)
+    }
+}
+
+impl std::error::Error for RuleViolation {}
+
+/// Checks one Real parameter against its own rule (finite, sign, range).
+pub fn check_real_parameter(which: RealParameter, value: f64) -> Result<(), RuleViolation> {
+    let rule = which.rule();
+    if rule.admits(value) {
+        Ok(())
+    } else {
+        Err(RuleViolation { variables: which.name(), value, rule: rule.describe() })
+    }
+}
+
+/// Checks the forward speed input `u`.
+pub fn check_speed(u: f64) -> Result<(), RuleViolation> {
+    if u.is_finite() && u >= MIN_SPEED {
+        Ok(())
+    } else {
+        Err(RuleViolation {
+            variables: "u",
+            value: u,
+            rule: format!("must be finite and >= {MIN_SPEED} m/s (the model has 1/u terms)"),
+        })
+    }
+}
+
+/// Checks the steer input `delta`.
+pub fn check_steer(delta: f64) -> Result<(), RuleViolation> {
+    if delta.is_finite() {
+        Ok(())
+    } else {
+        Err(RuleViolation { variables: "delta", value: delta, rule: "must be finite".into() })
+    }
+}
+
+impl Parameters {
+    /// Checks every rule of SPEC §8 that involves parameters only; the first broken rule is returned.
+    pub fn validate(&self) -> Result<(), RuleViolation> {
+        for which in RealParameter::ALL {
+            check_real_parameter(which, self.real(which))?;
+        }
+        let violation = |variables, value, rule: &str| Err(RuleViolation { variables, value, rule: rule.into() });
+        if self.m_s > self.m {
+            return violation("m_s", self.m_s, &format!("must be <= m = {} (the sprung mass is part of the total)", self.m));
+        }
+        if !self.load_dependent_tires {
+            for (name, value) in [("C_f", self.c_f), ("C_r", self.c_r)] {
+                if value <= 0.0 {
+                    return violation(name, value, "must be > 0 with linear tires");
+                }
+            }
+        }
+        if self.roll_dof {
+            let k_phi = self.net_roll_stiffness();
+            if !(k_phi > 0.0) {
+                return violation(
+                    "K_phi_f + K_phi_r + m_s*g*h",
+                    k_phi,
+                    "net roll stiffness must be > 0 in the 3-DoF model (else the sprung mass tips over)",
+                );
+            }
+            // Leading minors of M (SPEC §2): m > 0 and I_z > 0 are checked above; this is det(M)/(m·I_z).
+            let schur = self.i_x + self.m_s * self.h * self.h * (1.0 - self.m_s / self.m)
+                - (self.m_s * self.h * self.c).powi(2) / self.i_z;
+            if !(schur > 0.0) {
+                return violation(
+                    "I_x + m_s*h^2*(1 - m_s/m) - (m_s*h*c)^2/I_z",
+                    schur,
+                    "the mass matrix must be positive definite (I_x, m_s, h, c, I_z)",
+                );
+            }
+            if self.load_transfer == LoadTransfer::Report && self.h == 0.0 {
+                return violation("h", self.h, "must be != 0 with load_transfer = 2 (the report's mode divides by 4*h)");
+            }
+        }
+        if self.load_dependent_tires {
+            let loads = tires::static_loads(self);
+            let lowest = loads.front_per_tire().min(loads.rear_per_tire());
+            let highest = loads.front_per_tire().max(loads.rear_per_tire());
+            for load in [lowest, highest] {
+                let k = tires::raw_cornering_stiffness(self.tire_a, self.tire_b, load);
+                if !(k > 0.0) {
+                    return violation(
+                        "tire_a, tire_b, m, g, front_weight_fraction",
+                        k,
+                        &format!("cornering stiffness k(Fz) at the static tire load Fz = {load} N must be > 0"),
+                    );
+                }
+            }
+        }
+        Ok(())
+    }
+}

@@ -1,0 +1,384 @@
+"""Shared fixtures for the vehicle.fmu Python suite.
+
+Three things live here:
+
+* where the FMU is (env VEHICLE_FMU, default <repo>/target/fmu/vehicle.fmu) and an
+  extracted copy of it shared by the whole session;
+* thin helpers around fmpy (simulate_fmu with the FMU, and FMU2Slave with a logger that
+  records every message);
+* an independent numpy/scipy implementation of SPEC.md sections 2-5 (the "reference"),
+  against which the FMU's outputs are compared. The expected numbers of SPEC section 7
+  are in spec_numbers.py; test_reference_model.py checks this reference against them.
+"""
+
+import math
+import os
+import pathlib
+import sys
+from ctypes import byref
+
+import numpy as np
+import pytest
+
+HERE = pathlib.Path(__file__).resolve().parent
+if str(HERE) not in sys.path:          # lets test modules `import spec_numbers` / `from conftest import`
+    sys.path.insert(0, str(HERE))
+
+import spec_numbers as S  # noqa: E402
+
+REPO = HERE.parent.parent
+FMU_PATH = pathlib.Path(os.environ.get("VEHICLE_FMU", REPO / "target" / "fmu" / "vehicle.fmu"))
+
+
+# ======================================================================================
+# FMU location and session-wide extraction
+# ======================================================================================
+
+@pytest.fixture(scope="session")
+def fmu_path():
+    if not FMU_PATH.is_file():
+        pytest.fail(f"FMU not found at {FMU_PATH} (build it, or set VEHICLE_FMU)", pytrace=False)
+    return FMU_PATH
+
+
+@pytest.fixture(scope="session")
+def fmu_dir(fmu_path, tmp_path_factory):
+    from fmpy import extract
+    d = tmp_path_factory.mktemp("vehicle_fmu")
+    extract(str(fmu_path), unzipdir=str(d))
+    return d
+
+
+@pytest.fixture(scope="session")
+def model_description(fmu_path):
+    from fmpy import read_model_description
+    return read_model_description(str(fmu_path), validate=False)
+
+
+@pytest.fixture(scope="session")
+def vehicle(fmu_dir, model_description):
+    return Vehicle(fmu_dir, model_description)
+
+
+class Vehicle:
+    """simulate_fmu on the extracted FMU, always in CoSimulation."""
+
+    def __init__(self, unzipdir, md):
+        self.unzipdir = str(unzipdir)
+        self.md = md
+        self.vars = {v.name: v for v in md.modelVariables}
+        self.default_outputs = [v.name for v in md.modelVariables
+                                if v.causality in ("output", "calculatedParameter")]
+
+    def simulate(self, start_values=None, stop_time=None, output_interval=None,
+                 outputs=None, logger=None, start_time=0.0):
+        from fmpy import simulate_fmu
+        start_values = dict(start_values or {})
+        unknown = [n for n in start_values if n not in self.vars]
+        assert not unknown, f"not in modelDescription.xml: {unknown}"
+        return simulate_fmu(self.unzipdir, model_description=self.md, fmi_type="CoSimulation",
+                            validate=True, start_time=start_time, stop_time=stop_time,
+                            output_interval=output_interval, start_values=start_values,
+                            output=outputs or self.default_outputs, logger=logger)
+
+
+# ======================================================================================
+# FMU2Slave helpers (direct FMI calls with a recording logger)
+# ======================================================================================
+
+class Slave:
+    """An FMU2Slave whose logger appends (status, category, message) to self.messages."""
+
+    def __init__(self, unzipdir, md, instance_name="vehicle_test", logging_on=True):
+        from fmpy import calloc, free
+        from fmpy.fmi2 import (FMU2Slave, fmi2CallbackFunctions, fmi2CallbackLoggerTYPE,
+                               fmi2CallbackAllocateMemoryTYPE, fmi2CallbackFreeMemoryTYPE)
+        from fmpy.logging import addLoggerProxy
+
+        self.md = md
+        self.vars = {v.name: v for v in md.modelVariables}
+        self.messages = []
+
+        def logger(env, name, status, category, message):
+            self.messages.append((status,
+                                  category.decode("utf-8", "replace") if category else "",
+                                  message.decode("utf-8", "replace") if message else ""))
+
+        cb = fmi2CallbackFunctions()
+        cb.logger = fmi2CallbackLoggerTYPE(logger)
+        cb.allocateMemory = fmi2CallbackAllocateMemoryTYPE(calloc)
+        cb.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
+        addLoggerProxy(byref(cb))        # formats the printf-style message natively
+        self._keep = (logger, cb)         # keep the ctypes callbacks alive
+
+        self.fmu = FMU2Slave(guid=md.guid, unzipDirectory=str(unzipdir),
+                             modelIdentifier=md.coSimulation.modelIdentifier,
+                             instanceName=instance_name)
+        self.fmu.instantiate(callbacks=cb, loggingOn=logging_on)
+
+    def set(self, values):
+        for name, value in values.items():
+            v = self.vars[name]
+            if v.type == "Real":
+                self.fmu.setReal([v.valueReference], [float(value)])
+            elif v.type == "Integer":
+                self.fmu.setInteger([v.valueReference], [int(value)])
+            elif v.type == "Boolean":
+                self.fmu.setBoolean([v.valueReference], [bool(value)])
+            else:
+                raise TypeError(name)
+
+    def get(self, names):
+        return np.array([self.fmu.getReal([self.vars[n].valueReference])[0] for n in names])
+
+    def init(self, values=None, start_time=0.0, stop_time=None):
+        self.fmu.setupExperiment(startTime=start_time, stopTime=stop_time)
+        self.set(values or {})
+        self.fmu.enterInitializationMode()
+        self.fmu.exitInitializationMode()
+
+    def run(self, names, n_steps, h, start_time=0.0):
+        """Rows [t, names...] at t0 and after each of n_steps doSteps of size h."""
+        rows = [np.concatenate(([start_time], self.get(names)))]
+        for k in range(n_steps):
+            t = start_time + k * h
+            self.fmu.doStep(currentCommunicationPoint=t, communicationStepSize=h)
+            rows.append(np.concatenate(([start_time + (k + 1) * h], self.get(names))))
+        return np.array(rows)
+
+    def free(self):
+        self.fmu.freeInstance()
+
+
+@pytest.fixture
+def slave_factory(fmu_dir, model_description):
+    made = []
+
+    def make(**kw):
+        s = Slave(fmu_dir, model_description, **kw)
+        made.append(s)
+        return s
+
+    yield make
+    for s in made:
+        try:
+            s.free()
+        except Exception:
+            pass
+
+
+# ======================================================================================
+# Reference implementation of SPEC sections 2-5 (independent of the FMU)
+# ======================================================================================
+
+def params(**overrides):
+    p = dict(S.DEFAULTS)
+    for k in overrides:
+        assert k in p, k
+    p.update(overrides)
+    return p
+
+
+def tire_k(p, fz):
+    """SPEC section 3: per-tire cornering stiffness at vertical load fz (N)."""
+    return max(0.0, p["tire_a"] * fz - p["tire_b"] * fz * fz)
+
+
+def static_loads(p):
+    """(Fz_fl, Fz_fr, Fz_rl, Fz_rr) at rest, SPEC section 3."""
+    w = p["m"] * p["g"]
+    w1 = p["front_weight_fraction"] * w
+    w2 = w - w1
+    return w1 / 2, w1 / 2, w2 / 2, w2 / 2
+
+
+def axle_stiffness(p, load_dependent=False):
+    """(C1, C2) of the linear model (static loads for load-dependent tires)."""
+    if not load_dependent:
+        return 2 * p["C_f"], 2 * p["C_r"]
+    fl, fr, rl, rr = static_loads(p)
+    return tire_k(p, fl) + tire_k(p, fr), tire_k(p, rl) + tire_k(p, rr)
+
+
+def wheelbase(p):
+    return p["x1"] - p["x2"]
+
+
+def k_phi(p):
+    return p["K_phi_f"] + p["K_phi_r"] + p["m_s"] * p["g"] * p["h"]
+
+
+def k_us(p, roll_dof=True, load_dependent=False):
+    """SPEC section 4, first (general) form."""
+    c1, c2 = axle_stiffness(p, load_dependent)
+    x1, x2, l2 = p["x1"], p["x2"], wheelbase(p)
+    ca, cb = c1 + c2, x1 * c1 + x2 * c2
+    ku = -p["m"] * cb / (c1 * c2 * l2)
+    if not roll_dof:
+        return ku
+    cp1, cp2 = p["eps1"] * c1, p["eps2"] * c2
+    return ku + (p["m_s"] * p["h"] / k_phi(p)) * (cb * (cp1 + cp2) - ca * (x1 * cp1 + x2 * cp2)) / (c1 * c2 * l2)
+
+
+def k_us_short(p, roll_dof=True, load_dependent=False):
+    """SPEC section 4, second form: K_u + (eps2 - eps1)*m_s*h/Kphi."""
+    c1, c2 = axle_stiffness(p, load_dependent)
+    ku = -p["m"] * (p["x1"] * c1 + p["x2"] * c2) / (c1 * c2 * wheelbase(p))
+    if not roll_dof:
+        return ku
+    return ku + (p["eps2"] - p["eps1"]) * p["m_s"] * p["h"] / k_phi(p)
+
+
+def yaw_gain(p, u, roll_dof=True, load_dependent=False):
+    """r/delta steady state, 0 past the critical speed (SPEC sections 4 and 8)."""
+    den = wheelbase(p) + k_us(p, roll_dof, load_dependent) * u * u
+    return u / den if den > 0 else 0.0
+
+
+def u_char_crit(p, roll_dof=True, load_dependent=False):
+    k = k_us(p, roll_dof, load_dependent)
+    l2 = wheelbase(p)
+    return (math.sqrt(l2 / k) if k > 0 else 0.0, math.sqrt(-l2 / k) if k < 0 else 0.0)
+
+
+def roll_gradient(p, roll_dof=True):
+    return p["m_s"] * p["h"] / k_phi(p) if roll_dof else 0.0
+
+
+def eom(p, u, roll_dof=True, load_dependent=False):
+    """M, A, B of SPEC section 2 (2-DoF: roll row and columns dropped)."""
+    c1, c2 = axle_stiffness(p, load_dependent)
+    x1, x2 = p["x1"], p["x2"]
+    m, ms, h, c = p["m"], p["m_s"], p["h"], p["c"]
+    ca, cb, cc = c1 + c2, x1 * c1 + x2 * c2, x1 * x1 * c1 + x2 * x2 * c2
+    cp1, cp2 = p["eps1"] * c1, p["eps2"] * c2
+    dphi = p["D_phi_f"] + p["D_phi_r"]
+    M = np.array([[m, 0.0, -ms * h],
+                  [0.0, p["I_z"], -ms * h * c],
+                  [-ms * h, -ms * h * c, p["I_x"] + ms * h * h]])
+    A = np.array([[-ca / u, -cb / u - m * u, 0.0, cp1 + cp2],
+                  [-cb / u, -cc / u, 0.0, x1 * cp1 + x2 * cp2],
+                  [0.0, ms * h * u, -dphi, -k_phi(p)]])
+    B = np.array([c1, x1 * c1, 0.0])
+    if not roll_dof:
+        return np.diag([m, p["I_z"]]), A[:2, :2], B[:2]
+    return M, A, B
+
+
+def state_space(p, u, roll_dof=True, load_dependent=False):
+    """z' = F z + G delta with z = [v, r] (2-DoF) or [v, r, p, phi] (3-DoF)."""
+    M, A, B = eom(p, u, roll_dof, load_dependent)
+    if not roll_dof:
+        return np.linalg.solve(M, A), np.linalg.solve(M, B)
+    F = np.zeros((4, 4))
+    F[:3] = np.linalg.solve(M, A)
+    F[3, 2] = 1.0
+    G = np.zeros(4)
+    G[:3] = np.linalg.solve(M, B)
+    return F, G
+
+
+def eigenvalues(p, u, roll_dof=True, load_dependent=False):
+    return np.linalg.eigvals(state_space(p, u, roll_dof, load_dependent)[0])
+
+
+def max_eig_real(p, u, roll_dof=True, load_dependent=False):
+    return float(eigenvalues(p, u, roll_dof, load_dependent).real.max())
+
+
+def equilibrium(p, u, delta, roll_dof=True):
+    """Solve F z = -G delta (SPEC section 7: check the closed form against this)."""
+    F, G = state_space(p, u, roll_dof)
+    return np.linalg.solve(F, -G * delta)
+
+
+def settle_time(p, u, roll_dof=True, decades=7.0, load_dependent=False):
+    """Time for the slowest mode to decay by 10**-decades."""
+    sigma = -max_eig_real(p, u, roll_dof, load_dependent)
+    assert sigma > 0, "unstable configuration"
+    return decades * math.log(10.0) / sigma
+
+
+def rate_limited_knots(t0, targets, rate, t_end):
+    """Knots (t, delta) of a rate limiter starting at 0 at t0 that moves toward the current
+    target at `rate`; targets is [(switch_time, target), ...] in time order."""
+    knots = [(t0, 0.0)]
+    d = 0.0
+    sw = list(targets) + [(t_end, None)]
+    for (ta, target), (tb, _) in zip(sw[:-1], sw[1:]):
+        ta = max(ta, t0)
+        if tb <= ta:
+            continue
+        if knots[-1][0] < ta:
+            knots.append((ta, d))
+        if target == d:
+            continue
+        t_reach = ta + abs(target - d) / rate
+        if t_reach < tb:
+            knots.append((t_reach, target))
+            d = target
+        else:
+            d = d + math.copysign(rate * (tb - ta), target - d)
+            knots.append((tb, d))
+    if knots[-1][0] < t_end:
+        knots.append((t_end, d))
+    return np.array(knots)
+
+
+def maneuver1_knots(p, t_end, t0=0.0):
+    """SPEC section 5, maneuver 1: 0 until T0, +A for 3 s, -A for 3 s, then 0, rate limited."""
+    T0, A = p["maneuver_start"], p["maneuver_amplitude"]
+    return rate_limited_knots(t0, [(t0, 0.0), (T0, A), (T0 + 3, -A), (T0 + 6, 0.0)],
+                              p["maneuver_rate"], t_end)
+
+
+def reference_response(p, u, times, knots, roll_dof=True):
+    """Integrate SPEC section 2 (linear tires) with the piecewise-linear delta given by
+    knots, segment by segment (delta is linear on each), to rtol 1e-12.
+    Returns a dict of arrays at `times`: v, r, p, phi, psi, x, y, delta, vdot."""
+    from scipy.integrate import solve_ivp
+    F, G = state_space(p, u, roll_dof)
+    n = F.shape[0]
+    times = np.asarray(times, dtype=float)
+
+    def delta_of(t):
+        return np.interp(t, knots[:, 0], knots[:, 1])
+
+    def rhs(t, w):
+        z = w[:n]
+        psi = w[n]
+        dz = F @ z + G * delta_of(t)
+        v = z[0]
+        return np.concatenate((dz, [z[1], u * math.cos(psi) - v * math.sin(psi),
+                                    u * math.sin(psi) + v * math.cos(psi)]))
+
+    edges = np.unique(np.concatenate((knots[:, 0], [times[0], times[-1]])))
+    edges = edges[(edges >= times[0]) & (edges <= times[-1])]
+    w = np.zeros(n + 3)
+    out = np.full((len(times), n + 3), np.nan)
+    out[times <= times[0]] = w
+    for a, b in zip(edges[:-1], edges[1:]):
+        sel = (times > a) & (times <= b)
+        t_eval = np.concatenate((times[sel], [b])) if sel.any() and times[sel][-1] < b else \
+            (times[sel] if sel.any() else np.array([b]))
+        sol = solve_ivp(rhs, (a, b), w, method="DOP853", rtol=1e-12, atol=1e-14, t_eval=t_eval)
+        assert sol.success, sol.message
+        out[sel] = sol.y.T[:sel.sum()]
+        w = sol.y[:, -1]
+    assert not np.isnan(out).any()
+    d = delta_of(times)
+    z = out[:, :n]
+    res = {"v": z[:, 0], "r": z[:, 1], "psi": out[:, n], "x": out[:, n + 1], "y": out[:, n + 2],
+           "delta": d, "vdot": (z @ F.T + np.outer(d, G))[:, 0]}
+    if roll_dof:
+        res["p"], res["phi"] = z[:, 2], z[:, 3]
+    else:
+        res["p"] = res["phi"] = np.zeros_like(times)
+    return res
+
+
+def common_rows(result, grid, tol=1e-9):
+    """Indices of result rows whose time lies on `grid` (e.g. multiples of 0.1 s)."""
+    t = result["time"]
+    k = np.round(t / grid)
+    return np.nonzero(np.abs(t - k * grid) < tol)[0], k[np.abs(t - k * grid) < tol].astype(int)

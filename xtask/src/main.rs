@@ -1,0 +1,86 @@
+//! Project tasks: `cargo xtask <task>`. Each task installs what it needs on a fresh Debian machine.
+//!
+//! - `fmu`: build the release cdylib and package `target/fmu/vehicle.fmu`.
+//! - `model-description`: regenerate the checked-in `modelDescription/modelDescription.xml`.
+//! - `test`: every test (Rust unit and FMI tests, the packaged FMU through fmpy, `fmpy validate`).
+//! - `demo`: build the FMU, run the report's maneuver through fmpy, plot it, print the gain table.
+
+mod package;
+mod setup;
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, ExitCode};
+
+/// A task's failure, printed before a non-zero exit.
+type TaskResult = Result<(), String>;
+
+const USAGE: &str = "usage: cargo xtask <fmu | model-description | test | demo>";
+
+fn main() -> ExitCode {
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    let result = match args.first().map(String::as_str) {
+        Some("fmu") => build_fmu().map(|_| ()),
+        Some("model-description") => model_description(),
+        Some("test") => test(),
+        Some("demo") => demo(&args[1..]),
+        _ => Err(USAGE.to_string()),
+    };
+    match result {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(message) => {
+            eprintln!("xtask: {message}");
+            ExitCode::FAILURE
+        }
+    }
+}
+
+/// The repository root (the parent of this crate's folder).
+pub fn root() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).parent().expect("xtask lives in the repository").to_path_buf()
+}
+
+/// Runs a command in the repository root, failing with its command line if it fails.
+pub fn run(command: &mut Command) -> TaskResult {
+    command.current_dir(root());
+    eprintln!("xtask: running {command:?}");
+    let status = command.status().map_err(|e| format!("cannot start {command:?}: {e}"))?;
+    if status.success() {
+        Ok(())
+    } else {
+        Err(format!("{command:?} failed with {status}"))
+    }
+}
+
+/// `cargo` as the one running this xtask.
+pub fn cargo() -> Command {
+    Command::new(std::env::var("CARGO").unwrap_or_else(|_| "cargo".into()))
+}
+
+/// Regenerates the checked-in model description from the variable table.
+fn model_description() -> TaskResult {
+    setup::ensure_libclang()?;
+    run(cargo().args(["run", "--quiet", "--bin", "vehicle-codegen", "--", "model-description"]).arg(root().join("modelDescription/modelDescription.xml")))
+}
+
+/// Builds and packages the FMU; returns its path.
+fn build_fmu() -> Result<PathBuf, String> {
+    setup::ensure_libclang()?;
+    package::build()
+}
+
+fn test() -> TaskResult {
+    setup::ensure_libclang()?;
+    run(cargo().args(["test", "--workspace", "--quiet"]))?;
+    let fmu = build_fmu()?;
+    let python = setup::ensure_venv()?;
+    run(Command::new(&python).args(["-m", "fmpy", "validate"]).arg(&fmu))?;
+    run(Command::new(&python)
+        .args(["-m", "pytest", "tests/python", "-q", "-p", "no:cacheprovider"])
+        .env("VEHICLE_FMU", &fmu))
+}
+
+fn demo(extra: &[String]) -> TaskResult {
+    let fmu = build_fmu()?;
+    let python = setup::ensure_venv()?;
+    run(Command::new(&python).arg("python/demo.py").args(extra).env("VEHICLE_FMU", &fmu))
+}

@@ -1,0 +1,44 @@
+//! Packages `target/fmu/vehicle.fmu` (FMI 2.0 §2.2.1): modelDescription.xml at the archive root,
+//! the binary at `binaries/linux64/vehicle.so`, the generated `documentation/index.html`.
+
+use std::io::Write;
+use std::path::PathBuf;
+
+use zip::write::SimpleFileOptions;
+
+use crate::{cargo, root, run};
+
+/// The model identifier: the binary's name inside the FMU.
+const MODEL_IDENTIFIER: &str = "vehicle";
+
+/// Builds the release cdylib and the generated files, then writes the archive.
+pub fn build() -> Result<PathBuf, String> {
+    let staging = root().join("target/fmu/staging");
+    std::fs::create_dir_all(&staging).map_err(|e| e.to_string())?;
+    let description = root().join("modelDescription/modelDescription.xml");
+    // The checked-in description must be what the variable table generates (the binary's GUID
+    // comes from it); the codegen binary refuses a stale one.
+    run(cargo().args(["run", "--quiet", "--bin", "vehicle-codegen", "--", "check-model-description"]).arg(&description))?;
+    let documentation = staging.join("index.html");
+    run(cargo().args(["run", "--quiet", "--bin", "vehicle-codegen", "--", "documentation"]).arg(&documentation))?;
+    run(cargo().args(["build", "--release", "--lib"]))?;
+    let library = root().join(format!("target/release/lib{MODEL_IDENTIFIER}.so"));
+
+    let fmu = root().join("target/fmu/vehicle.fmu");
+    let file = std::fs::File::create(&fmu).map_err(|e| format!("cannot create {}: {e}", fmu.display()))?;
+    let mut archive = zip::ZipWriter::new(file);
+    let options = SimpleFileOptions::default().compression_method(zip::CompressionMethod::Deflated);
+    let entries = [
+        ("modelDescription.xml".to_string(), description),
+        (format!("binaries/linux64/{MODEL_IDENTIFIER}.so"), library),
+        ("documentation/index.html".to_string(), documentation),
+    ];
+    for (name, path) in entries {
+        let bytes = std::fs::read(&path).map_err(|e| format!("cannot read {}: {e}", path.display()))?;
+        archive.start_file(name, options).map_err(|e| e.to_string())?;
+        archive.write_all(&bytes).map_err(|e| e.to_string())?;
+    }
+    archive.finish().map_err(|e| e.to_string())?;
+    eprintln!("xtask: wrote {}", fmu.display());
+    Ok(fmu)
+}
