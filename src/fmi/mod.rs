@@ -1,1 +1,5 @@
-//! FMI 2.0 layer.
+//! The FMI 2.0 layer: the variable table, the safe instance with the standard's state machine,
+//! and `ffi`, the one module with `unsafe` and `extern "C"`.
+
+pub mod units;
+pub mod variables;

@@ -266,7 +266,7 @@ impl RealParameter {
     ];
 
     /// The interface name (SPEC §6).
-    pub fn name(self) -> &'static str {
+    pub const fn name(self) -> &'static str {
         match self {
             Self::M => "m",
             Self::MS => "m_s",

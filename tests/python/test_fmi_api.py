@@ -17,7 +17,7 @@ NUMBER = re.compile(r"[-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?")
 
 
 def run_default(s, values=None):
-    s.init(values, start_time=0.0, stop_time=N * H)
+    s.init(values, start_time=0.0, stop_time=None)        # stopTimeDefined = false
     return s.run(NAMES, N, H)
 
 
@@ -44,8 +44,8 @@ def test_reset_restores_start_values(slave_factory):
 def test_two_instances_are_independent(slave_factory):
     a = slave_factory(instance_name="a")
     b = slave_factory(instance_name="b")
-    a.init({}, stop_time=N * H)
-    b.init({"u": 15.0}, stop_time=N * H)
+    a.init({})
+    b.init({"u": 15.0})
     ra, rb = [], []
     for k in range(N):
         a.fmu.doStep(currentCommunicationPoint=k * H, communicationStepSize=H)
@@ -56,6 +56,18 @@ def test_two_instances_are_independent(slave_factory):
     alone = run_default(c)[1:, 1:]
     assert np.array_equal(np.array(ra), alone)
     assert not np.allclose(np.array(rb), alone)
+
+
+def test_step_past_stop_time_is_an_error(slave_factory):
+    """FMI2-RULES 9: with stopTimeDefined, stepping past stopTime returns fmi2Error; the
+    last step that ends on stopTime (up to rounding) is fine."""
+    s = slave_factory()
+    s.init({}, stop_time=0.05)
+    for k in range(5):
+        s.fmu.doStep(currentCommunicationPoint=k * H, communicationStepSize=H)
+    with pytest.raises(FMICallException) as exc:
+        s.fmu.doStep(currentCommunicationPoint=5 * H, communicationStepSize=H)
+    assert exc.value.status == fmi2Error
 
 
 def names_variable(message, name):

@@ -1,0 +1,411 @@
+//! The variable table: the single source of the FMU's interface (SPEC §6). The model description,
+//! the HTML documentation and the get/set dispatch of the instance are all derived from it.
+
+use crate::model::parameters::RealParameter;
+
+use super::units::Unit;
+
+/// The inputs (held constant over a communication step).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Input {
+    /// Road-wheel steer added to the maneuver.
+    Delta,
+    /// Forward speed.
+    U,
+}
+
+/// The calculated parameters (closed-form analysis, SPEC §4).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Calculated {
+    /// Understeer gradient.
+    KUs,
+    /// Roll gradient.
+    RollGradient,
+    /// Characteristic speed.
+    UChar,
+    /// Critical speed.
+    UCrit,
+}
+
+/// The outputs (SPEC §6).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[allow(missing_docs)]
+pub enum Output {
+    V,
+    R,
+    P,
+    Phi,
+    Beta,
+    AY,
+    Psi,
+    X,
+    Y,
+    DeltaApplied,
+    DeltaSw,
+    Alpha1,
+    Alpha2,
+    FzFl,
+    FzFr,
+    FzRl,
+    FzRr,
+    C1,
+    C2,
+    Fy1,
+    Fy2,
+    YawGainSs,
+    MaxEigReal,
+}
+
+/// The structural parameters (variability fixed): they choose the model's equations.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Structural {
+    /// Boolean: 3-DoF when true.
+    RollDof,
+    /// Boolean: load-dependent tires.
+    LoadDependentTires,
+    /// Boolean: clamp tire loads and stiffnesses at zero.
+    ClampTireLoads,
+    /// Integer 1–2: load-transfer mode.
+    LoadTransfer,
+    /// Integer 0–4: built-in maneuver.
+    Maneuver,
+}
+
+/// What a variable is bound to in the instance; its causality and variability follow from it.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Binding {
+    /// An input.
+    Input(Input),
+    /// A tunable Real parameter.
+    Parameter(RealParameter),
+    /// A structural (fixed) Integer or Boolean parameter.
+    Structural(Structural),
+    /// A calculated parameter.
+    Calculated(Calculated),
+    /// An output.
+    Output(Output),
+}
+
+/// The FMI base type of a variable.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum BaseType {
+    /// fmi2Real
+    Real,
+    /// fmi2Integer
+    Integer,
+    /// fmi2Boolean
+    Boolean,
+}
+
+/// FMI 2.0 causality (§2.2.7).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Causality {
+    /// Set by the environment.
+    Input,
+    /// Set before or, if tunable, between steps.
+    Parameter,
+    /// Computed from parameters.
+    CalculatedParameter,
+    /// Computed by the model.
+    Output,
+}
+
+/// FMI 2.0 variability (§2.2.7).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Variability {
+    /// Fixed after initialization.
+    Fixed,
+    /// Changes only between communication points when set.
+    Tunable,
+    /// Changes continuously in time.
+    Continuous,
+}
+
+/// One row of the table.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Variable {
+    /// Name (SPEC §6).
+    pub name: &'static str,
+    /// Value reference, unique per base type and equal to the position among that type's rows.
+    pub value_reference: u32,
+    /// What the variable is bound to.
+    pub binding: Binding,
+    /// Unit of a Real (None: dimensionless or not Real).
+    pub unit: Option<Unit>,
+    /// One-line description.
+    pub description: &'static str,
+}
+
+impl Binding {
+    /// The base type.
+    pub fn base_type(self) -> BaseType {
+        match self {
+            Self::Structural(Structural::LoadTransfer | Structural::Maneuver) => BaseType::Integer,
+            Self::Structural(_) => BaseType::Boolean,
+            _ => BaseType::Real,
+        }
+    }
+
+    /// The causality.
+    pub fn causality(self) -> Causality {
+        match self {
+            Self::Input(_) => Causality::Input,
+            Self::Parameter(_) | Self::Structural(_) => Causality::Parameter,
+            Self::Calculated(_) => Causality::CalculatedParameter,
+            Self::Output(_) => Causality::Output,
+        }
+    }
+
+    /// The variability.
+    pub fn variability(self) -> Variability {
+        match self {
+            Self::Structural(_) => Variability::Fixed,
+            Self::Parameter(_) | Self::Calculated(_) => Variability::Tunable,
+            Self::Input(_) | Self::Output(_) => Variability::Continuous,
+        }
+    }
+}
+
+const fn input(name: &'static str, vr: u32, which: Input, unit: Unit, description: &'static str) -> Variable {
+    Variable { name, value_reference: vr, binding: Binding::Input(which), unit: Some(unit), description }
+}
+
+const fn parameter(vr: u32, which: RealParameter, unit: Option<Unit>, description: &'static str) -> Variable {
+    Variable { name: which.name(), value_reference: vr, binding: Binding::Parameter(which), unit, description }
+}
+
+const fn calculated(name: &'static str, vr: u32, which: Calculated, unit: Unit, description: &'static str) -> Variable {
+    Variable { name, value_reference: vr, binding: Binding::Calculated(which), unit: Some(unit), description }
+}
+
+const fn output(name: &'static str, vr: u32, which: Output, unit: Option<Unit>, description: &'static str) -> Variable {
+    Variable { name, value_reference: vr, binding: Binding::Output(which), unit, description }
+}
+
+const fn structural(name: &'static str, vr: u32, which: Structural, description: &'static str) -> Variable {
+    Variable { name, value_reference: vr, binding: Binding::Structural(which), unit: None, description }
+}
+
+use RealParameter as P;
+use Unit as U;
+
+/// Number of Real variables (they come first in the table).
+pub const N_REALS: usize = 55;
+/// Number of Integer variables (after the Reals).
+pub const N_INTEGERS: usize = 2;
+
+/// Every variable, in model-description order: Reals, then Integers, then Booleans.
+pub const VARIABLES: [Variable; 60] = [
+    input("delta", 0, Input::Delta, U::Radian, "Road-wheel steer angle added to the maneuver's (SAE: positive steers right)"),
+    input("u", 1, Input::U, U::MetrePerSecond, "Forward speed (held constant over a communication step; >= 1 m/s)"),
+    parameter(2, P::M, Some(U::Kilogram), "Total vehicle mass"),
+    parameter(3, P::MS, Some(U::Kilogram), "Sprung mass (<= m)"),
+    parameter(4, P::X1, Some(U::Metre), "Front axle position ahead of the CG (> 0)"),
+    parameter(5, P::X2, Some(U::Metre), "Rear axle position (< 0: behind the CG)"),
+    parameter(6, P::H, Some(U::Metre), "Roll axis to sprung-mass CG distance (negative: CG above the roll axis)"),
+    parameter(7, P::T, Some(U::Metre), "Track width"),
+    parameter(8, P::C, Some(U::Metre), "Yaw-roll coupling lever arm of the sprung mass (M23 = -m_s*h*c)"),
+    parameter(9, P::IZ, Some(U::KilogramMetreSquared), "Yaw moment of inertia"),
+    parameter(10, P::IX, Some(U::KilogramMetreSquared), "Roll moment of inertia of the sprung mass about the roll axis"),
+    parameter(11, P::KPhiF, Some(U::NewtonMetrePerRadian), "Front suspension roll stiffness"),
+    parameter(12, P::KPhiR, Some(U::NewtonMetrePerRadian), "Rear suspension roll stiffness"),
+    parameter(13, P::DPhiF, Some(U::NewtonMetreSecondPerRadian), "Front suspension roll damping"),
+    parameter(14, P::DPhiR, Some(U::NewtonMetreSecondPerRadian), "Rear suspension roll damping"),
+    parameter(15, P::CF, Some(U::NewtonPerRadian), "Front cornering stiffness per tire (linear tires)"),
+    parameter(16, P::CR, Some(U::NewtonPerRadian), "Rear cornering stiffness per tire (linear tires)"),
+    parameter(17, P::TireA, Some(U::PerRadian), "Load-dependent tire law k(Fz) = tire_a*Fz - tire_b*Fz^2: linear coefficient"),
+    parameter(18, P::TireB, Some(U::PerNewtonRadian), "Load-dependent tire law: quadratic coefficient"),
+    parameter(19, P::Eps1, None, "Front roll steer coefficient (front axle steer = eps1*phi)"),
+    parameter(20, P::Eps2, None, "Rear roll steer coefficient (rear axle steer = eps2*phi)"),
+    parameter(21, P::FrontWeightFraction, None, "Share of the weight on the front axle (0 < f < 1)"),
+    parameter(22, P::G, Some(U::MetrePerSecondSquared), "Gravitational acceleration"),
+    parameter(23, P::SteeringRatio, None, "Handwheel angle over road-wheel angle (scales delta_sw only)"),
+    parameter(24, P::ManeuverAmplitude, Some(U::Radian), "Maneuver amplitude A at the road wheels"),
+    parameter(25, P::ManeuverRate, Some(U::RadianPerSecond), "Steer rate of the maneuvers' ramps"),
+    parameter(26, P::ManeuverStart, Some(U::Second), "Maneuver start time T0"),
+    parameter(27, P::ManeuverRadius, Some(U::Metre), "Circle radius of the steady-circle maneuver (3)"),
+    calculated("K_us", 28, Calculated::KUs, U::RadianSecondSquaredPerMetre, "Understeer gradient at the static loads (with roll steer in 3-DoF)"),
+    calculated("roll_gradient", 29, Calculated::RollGradient, U::RadianSecondSquaredPerMetre, "Roll angle per lateral acceleration m_s*h/Kphi (0 in 2-DoF)"),
+    calculated("u_char", 30, Calculated::UChar, U::MetrePerSecond, "Characteristic speed sqrt(l2/K_us) (0 when K_us <= 0)"),
+    calculated("u_crit", 31, Calculated::UCrit, U::MetrePerSecond, "Critical speed sqrt(-l2/K_us) (0 when K_us >= 0)"),
+    output("v", 32, Output::V, Some(U::MetrePerSecond), "Lateral velocity of the CG (body axes, y right)"),
+    output("r", 33, Output::R, Some(U::RadianPerSecond), "Yaw rate"),
+    output("p", 34, Output::P, Some(U::RadianPerSecond), "Roll rate of the sprung mass"),
+    output("phi", 35, Output::Phi, Some(U::Radian), "Roll angle of the sprung mass"),
+    output("beta", 36, Output::Beta, Some(U::Radian), "Sideslip (drift) angle v/u"),
+    output("a_y", 37, Output::AY, Some(U::MetrePerSecondSquared), "Lateral acceleration of the CG dv/dt + u*r"),
+    output("psi", 38, Output::Psi, Some(U::Radian), "Heading (not wrapped)"),
+    output("x", 39, Output::X, Some(U::Metre), "Global position X of the CG"),
+    output("y", 40, Output::Y, Some(U::Metre), "Global position Y of the CG (SAE: to the right)"),
+    output("delta_applied", 41, Output::DeltaApplied, Some(U::Radian), "Road-wheel steer used: delta + maneuver"),
+    output("delta_sw", 42, Output::DeltaSw, Some(U::Radian), "Handwheel angle steering_ratio*delta_applied"),
+    output("alpha1", 43, Output::Alpha1, Some(U::Radian), "Front axle attack angle delta + eps1*phi - (v + x1*r)/u"),
+    output("alpha2", 44, Output::Alpha2, Some(U::Radian), "Rear axle attack angle eps2*phi - (v + x2*r)/u"),
+    output("Fz_fl", 45, Output::FzFl, Some(U::Newton), "Vertical load, front left tire"),
+    output("Fz_fr", 46, Output::FzFr, Some(U::Newton), "Vertical load, front right tire"),
+    output("Fz_rl", 47, Output::FzRl, Some(U::Newton), "Vertical load, rear left tire"),
+    output("Fz_rr", 48, Output::FzRr, Some(U::Newton), "Vertical load, rear right tire"),
+    output("C1", 49, Output::C1, Some(U::NewtonPerRadian), "Front axle cornering stiffness in use"),
+    output("C2", 50, Output::C2, Some(U::NewtonPerRadian), "Rear axle cornering stiffness in use"),
+    output("Fy1", 51, Output::Fy1, Some(U::Newton), "Front axle lateral force"),
+    output("Fy2", 52, Output::Fy2, Some(U::Newton), "Rear axle lateral force"),
+    output("yaw_gain_ss", 53, Output::YawGainSs, Some(U::PerSecond), "Steady-state yaw-rate gain r/delta at the current u (0 beyond the critical speed)"),
+    output("max_eig_real", 54, Output::MaxEigReal, Some(U::PerSecond), "Largest real part of the linear model's eigenvalues at the current u (< 0: stable)"),
+    structural("load_transfer", 0, Structural::LoadTransfer, "Lateral load transfer: 1 elastic (each axle over the track), 2 the report's part 3 code"),
+    structural("maneuver", 1, Structural::Maneuver, "Built-in maneuver: 0 none, 1 report handwheel sequence, 2 step steer, 3 steady circle, 4 sine with dwell"),
+    structural("roll_dof", 0, Structural::RollDof, "3-DoF model with sprung-mass roll (false: 2-DoF yaw-plane model)"),
+    structural("load_dependent_tires", 1, Structural::LoadDependentTires, "Cornering stiffness from each tire's vertical load"),
+    structural("clamp_tire_loads", 2, Structural::ClampTireLoads, "Clamp tire loads and stiffnesses at 0 (a lifted wheel)"),
+];
+
+/// A start value of the model description.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum StartValue {
+    /// A Real start.
+    Real(f64),
+    /// An Integer start.
+    Integer(i32),
+    /// A Boolean start.
+    Boolean(bool),
+}
+
+/// Start of the `delta` input, rad (SPEC §6).
+pub const DELTA_START: f64 = 0.0;
+/// Start of the `u` input: 60 mph in m/s (SPEC §6).
+pub const U_START: f64 = 60.0 * crate::model::units::MPH;
+
+impl Binding {
+    /// The start value: inputs and parameters have one (from `Parameters::default()`), calculated
+    /// parameters and outputs have none (FMI 2.0 §2.2.7, initial="calculated").
+    pub fn start(self) -> Option<StartValue> {
+        let defaults = crate::model::parameters::Parameters::default();
+        Some(match self {
+            Self::Input(Input::Delta) => StartValue::Real(DELTA_START),
+            Self::Input(Input::U) => StartValue::Real(U_START),
+            Self::Parameter(p) => StartValue::Real(defaults.real(p)),
+            Self::Structural(Structural::RollDof) => StartValue::Boolean(defaults.roll_dof),
+            Self::Structural(Structural::LoadDependentTires) => StartValue::Boolean(defaults.load_dependent_tires),
+            Self::Structural(Structural::ClampTireLoads) => StartValue::Boolean(defaults.clamp_tire_loads),
+            Self::Structural(Structural::LoadTransfer) => StartValue::Integer(defaults.load_transfer as i32),
+            Self::Structural(Structural::Maneuver) => StartValue::Integer(defaults.maneuver as i32),
+            Self::Calculated(_) | Self::Output(_) => return None,
+        })
+    }
+
+    /// The range of an Integer (its declared type's min and max).
+    pub fn integer_range(self) -> Option<(i32, i32)> {
+        match self {
+            Self::Structural(Structural::LoadTransfer) => Some((1, 2)),
+            Self::Structural(Structural::Maneuver) => Some((0, 4)),
+            _ => None,
+        }
+    }
+}
+
+/// The variable of a base type with value reference `vr`, if it exists.
+pub fn find(base_type: BaseType, vr: u32) -> Option<&'static Variable> {
+    let (offset, count) = match base_type {
+        BaseType::Real => (0, N_REALS),
+        BaseType::Integer => (N_REALS, N_INTEGERS),
+        BaseType::Boolean => (N_REALS + N_INTEGERS, VARIABLES.len() - N_REALS - N_INTEGERS),
+    };
+    let position = usize::try_from(vr).ok().filter(|&vr| vr < count)?;
+    Some(&VARIABLES[offset + position])
+}
+
+/// The variable named `name`, if it exists.
+pub fn by_name(name: &str) -> Option<&'static Variable> {
+    VARIABLES.iter().find(|v| v.name == name)
+}
+
+impl Output {
+    /// The inputs this output depends on directly (its feedthrough, for ModelStructure/Outputs).
+    pub fn direct_inputs(self) -> &'static [Input] {
+        use Output as O;
+        match self {
+            O::V | O::R | O::P | O::Phi | O::Psi | O::X | O::Y => &[],
+            O::FzFl | O::FzFr | O::FzRl | O::FzRr | O::C1 | O::C2 => &[],
+            // u enters through 1/u terms and, with the steady circle, through the circle's steer.
+            O::AY | O::DeltaApplied | O::DeltaSw | O::Alpha1 | O::Fy1 => &[Input::Delta, Input::U],
+            O::Beta | O::Alpha2 | O::Fy2 | O::YawGainSs | O::MaxEigReal => &[Input::U],
+        }
+    }
+}
+
+/// Knowns behind the closed-form handling quantities (K_us and what follows from it).
+const HANDLING: &[&str] = &[
+    "m", "m_s", "x1", "x2", "h", "g", "K_phi_f", "K_phi_r", "C_f", "C_r", "tire_a", "tire_b", "eps1", "eps2",
+    "front_weight_fraction", "roll_dof", "load_dependent_tires",
+];
+/// Knowns behind the mass matrix and damping, beyond `HANDLING`.
+const DYNAMICS: &[&str] = &["c", "I_z", "I_x", "D_phi_f", "D_phi_r"];
+/// Knowns behind the steer at the start time, beyond `HANDLING` (the circle's steer).
+const STEER: &[&str] = &["delta", "u", "maneuver", "maneuver_amplitude", "maneuver_rate", "maneuver_start", "maneuver_radius"];
+/// Knowns behind the static tire loads and the stiffness at them.
+const STIFFNESS: &[&str] = &["C_f", "C_r", "tire_a", "tire_b", "m", "g", "front_weight_fraction", "load_dependent_tires"];
+
+/// The knowns (inputs and parameters, by name) a variable's value at initialization depends on,
+/// for ModelStructure/InitialUnknowns. The states start at zero (SPEC §8), so v…y depend on none.
+pub fn initial_dependencies(binding: Binding) -> Vec<&'static str> {
+    let groups: &[&[&str]] = match binding {
+        Binding::Calculated(Calculated::RollGradient) => &[&["m_s", "h", "K_phi_f", "K_phi_r", "g", "roll_dof"]],
+        Binding::Calculated(_) => &[HANDLING],
+        Binding::Output(o) => match o {
+            Output::V | Output::R | Output::P | Output::Phi | Output::Psi | Output::X | Output::Y => &[],
+            Output::Beta | Output::Alpha2 | Output::Fy2 => &[],
+            Output::FzFl | Output::FzFr | Output::FzRl | Output::FzRr => &[&["m", "g", "front_weight_fraction"]],
+            Output::C1 | Output::C2 => &[STIFFNESS],
+            Output::DeltaApplied | Output::Alpha1 => &[STEER, HANDLING],
+            Output::DeltaSw => &[STEER, HANDLING, &["steering_ratio"]],
+            Output::Fy1 => &[STEER, HANDLING, STIFFNESS],
+            Output::AY => &[STEER, HANDLING, DYNAMICS, STIFFNESS],
+            Output::YawGainSs => &[&["u"], HANDLING],
+            Output::MaxEigReal => &[&["u"], HANDLING, DYNAMICS],
+        },
+        Binding::Input(_) | Binding::Parameter(_) | Binding::Structural(_) => &[],
+    };
+    let mut names: Vec<&'static str> = groups.iter().flat_map(|g| g.iter().copied()).collect();
+    names.sort_by_key(|name| VARIABLES.iter().position(|v| v.name == *name));
+    names.dedup();
+    names
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn value_references_are_positions_within_each_base_type() {
+        for base_type in [BaseType::Real, BaseType::Integer, BaseType::Boolean] {
+            let of_type: Vec<&Variable> = VARIABLES.iter().filter(|v| v.binding.base_type() == base_type).collect();
+            for (position, variable) in of_type.iter().enumerate() {
+                assert_eq!(variable.value_reference as usize, position, "{}", variable.name);
+                assert_eq!(find(base_type, position as u32), Some(*variable));
+            }
+            assert_eq!(find(base_type, of_type.len() as u32), None);
+        }
+        assert_eq!(VARIABLES.iter().filter(|v| v.binding.base_type() == BaseType::Real).count(), N_REALS);
+        assert_eq!(VARIABLES.iter().filter(|v| v.binding.base_type() == BaseType::Integer).count(), N_INTEGERS);
+    }
+
+    #[test]
+    fn names_are_unique_and_every_real_parameter_is_listed() {
+        let mut names: Vec<&str> = VARIABLES.iter().map(|v| v.name).collect();
+        names.sort();
+        names.dedup();
+        assert_eq!(names.len(), VARIABLES.len());
+        for p in RealParameter::ALL {
+            assert!(VARIABLES.iter().any(|v| v.binding == Binding::Parameter(p)), "{}", p.name());
+        }
+    }
+
+    #[test]
+    fn dependencies_name_existing_knowns() {
+        for v in VARIABLES {
+            for name in initial_dependencies(v.binding) {
+                let known = by_name(name).unwrap_or_else(|| panic!("{name}"));
+                assert!(matches!(known.binding.causality(), Causality::Input | Causality::Parameter), "{name}");
+            }
+        }
+    }
+}
