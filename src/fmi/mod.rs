@@ -3,3 +3,10 @@
 
 pub mod units;
 pub mod variables;
+pub mod instance;
+pub mod logging;
+pub mod resource_location;
+pub mod state_machine;
+pub mod status;
+pub mod ffi;
+pub mod guid;

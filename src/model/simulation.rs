@@ -130,7 +130,9 @@ impl Simulation {
             self.integrate_smooth_interval(t, interval_end, constant, inputs.u);
             t = interval_end;
         }
-        if self.state.iter().all(|x| x.is_finite()) {
+        // A finite state can still overflow the outputs (a_y): check the derivative too.
+        let derivative = self.vehicle.derivative(&self.state, self.steer_at(step_end, inputs), inputs.u);
+        if self.state.iter().chain(derivative.iter()).all(|x| x.is_finite()) {
             self.time = step_end;
             Ok(())
         } else {

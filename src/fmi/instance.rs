@@ -1,0 +1,551 @@
+//! The safe FMI 2.0 co-simulation instance: one method per FMI function, each checking its
+//! arguments and the state machine first, returning `FmiResult`; `ffi` turns that into a status.
+
+use std::path::PathBuf;
+
+use crate::model::outputs::{Diagnostics, Outputs};
+use crate::model::parameters::{LoadTransfer, ManeuverKind, Parameters};
+use crate::model::simulation::{Inputs, Simulation, StepError};
+use crate::model::validity::{check_real_parameter, check_speed, check_steer};
+
+use super::guid::GUID;
+use super::logging::{LogCategory, LogFilter, Logger};
+use super::resource_location::resource_path;
+use super::state_machine::{Call, ModelState};
+use super::status::{FmiError, FmiResult, Status};
+use super::variables::{self, BaseType, Binding, Calculated, Input, Output, Structural, Variable, DELTA_START, U_START};
+
+/// fmi2Type: the interface an importer asks for.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum InterfaceType {
+    /// fmi2ModelExchange (not offered by this FMU).
+    ModelExchange,
+    /// fmi2CoSimulation.
+    CoSimulation,
+}
+
+/// The arguments of fmi2Instantiate, already copied out of the caller's memory.
+#[derive(Clone, Debug)]
+pub struct InstantiateArgs {
+    /// instanceName (None: NULL).
+    pub instance_name: Option<String>,
+    /// fmuType.
+    pub interface_type: InterfaceType,
+    /// fmuGUID (None: NULL).
+    pub guid: Option<String>,
+    /// fmuResourceLocation (None: NULL).
+    pub resource_location: Option<String>,
+    /// loggingOn.
+    pub logging_on: bool,
+}
+
+/// fmi2StatusKind (FMI 2.0 §4.2.3).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum StatusKind {
+    /// fmi2DoStepStatus
+    DoStepStatus,
+    /// fmi2PendingStatus
+    PendingStatus,
+    /// fmi2LastSuccessfulTime
+    LastSuccessfulTime,
+    /// fmi2Terminated
+    Terminated,
+}
+
+/// The experiment of fmi2SetupExperiment.
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct Experiment {
+    start_time: f64,
+    stop_time: Option<f64>,
+}
+
+/// Start values of everything an importer can set (FMI 2.0 §2.1.6: fmi2Reset restores them).
+#[derive(Clone, Debug, PartialEq)]
+struct Settings {
+    params: Parameters,
+    inputs: Inputs,
+    experiment: Experiment,
+}
+
+impl Default for Settings {
+    fn default() -> Self {
+        Self {
+            params: Parameters::default(),
+            inputs: Inputs { delta: DELTA_START, u: U_START },
+            experiment: Experiment { start_time: 0.0, stop_time: None },
+        }
+    }
+}
+
+/// Two communication points closer than this are the same point: importers' step sizes jitter
+/// in their last bits (FMI2-RULES 10).
+fn time_tolerance(t: f64) -> f64 {
+    1e-9 * t.abs().max(1.0)
+}
+
+/// One FMU instance.
+pub struct Instance {
+    name: String,
+    logger: Box<dyn Logger>,
+    log_filter: LogFilter,
+    state: ModelState,
+    resource_path: Option<PathBuf>,
+    settings: Settings,
+    /// Built at fmi2ExitInitializationMode (or when a value is read in initialization mode).
+    simulation: Option<Simulation>,
+    /// A parameter changed since the simulation last saw the parameters.
+    parameters_changed: bool,
+    /// The outputs at the current time; None when an input, parameter or the state changed.
+    outputs: Option<Outputs>,
+    /// The warnings already logged: each is logged once per instance (SPEC §8).
+    warned: Diagnostics,
+    /// The FMU asks to end the simulation (a discarded step).
+    terminated: bool,
+}
+
+impl Instance {
+    /// fmi2Instantiate: checks the arguments (FMI2-RULES 6) and logs why it refuses.
+    pub fn instantiate(args: InstantiateArgs, logger: Box<dyn Logger>) -> Option<Instance> {
+        let refuse = |message: String| {
+            logger.log(Status::Error, LogCategory::StatusError, &format!("fmi2Instantiate: {message}"));
+            None
+        };
+        let name = match args.instance_name {
+            Some(name) if !name.trim().is_empty() => name,
+            Some(_) => return refuse("instanceName is empty".into()),
+            None => return refuse("instanceName is NULL".into()),
+        };
+        if args.interface_type != InterfaceType::CoSimulation {
+            return refuse(format!("fmuType = {:?}: this FMU implements co-simulation only", args.interface_type));
+        }
+        match args.guid.as_deref() {
+            Some(guid) if guid == GUID => {}
+            Some(guid) => {
+                return refuse(format!("fmuGUID = '{guid}' does not match this binary's GUID '{GUID}' (a modelDescription.xml from another build?)"))
+            }
+            None => return refuse("fmuGUID is NULL".into()),
+        }
+        let resource_path = args.resource_location.as_deref().and_then(resource_path);
+        let instance = Instance {
+            name,
+            logger,
+            log_filter: LogFilter::new(args.logging_on),
+            state: ModelState::Instantiated,
+            resource_path,
+            settings: Settings::default(),
+            simulation: None,
+            parameters_changed: false,
+            outputs: None,
+            warned: Diagnostics::default(),
+            terminated: false,
+        };
+        if let (Some(uri), None) = (&args.resource_location, &instance.resource_path) {
+            // This FMU reads no resources, so an unusable location is not an error.
+            instance.log(Status::Warning, &format!("fmi2Instantiate: fmuResourceLocation '{uri}' is not a file: URI; ignored"));
+        }
+        instance.log(Status::Ok, &format!("fmi2Instantiate: instance '{}' created", instance.name));
+        Some(instance)
+    }
+
+    /// The instance name given to fmi2Instantiate.
+    pub fn name(&self) -> &str {
+        &self.name
+    }
+
+    /// The local path of the resources folder, when the importer gave a file: URI.
+    pub fn resource_path(&self) -> Option<&PathBuf> {
+        self.resource_path.as_ref()
+    }
+
+    /// The current state of the state machine.
+    pub fn state(&self) -> ModelState {
+        self.state
+    }
+
+    /// Logs a message in the category of its status, if that category is enabled.
+    pub fn log(&self, status: Status, message: &str) {
+        let category = LogCategory::for_status(status);
+        if self.log_filter.enabled(category) {
+            self.logger.log(status, category, message);
+        }
+    }
+
+    /// Records a failed call: logs the message, moves the state machine (Discard → StepFailed,
+    /// Error → Error, Fatal → Fatal) and returns the status to hand back.
+    pub fn fail(&mut self, function: &str, error: FmiError) -> Status {
+        self.log(error.status, &format!("{function}: {}", error.message));
+        self.state = match error.status {
+            Status::Discard => ModelState::StepFailed,
+            Status::Error => ModelState::Error,
+            Status::Fatal => ModelState::Fatal,
+            Status::Ok | Status::Warning => self.state,
+        };
+        error.status
+    }
+
+    /// fmi2SetDebugLogging.
+    pub fn set_debug_logging(&mut self, logging_on: bool, categories: &[&str]) -> FmiResult {
+        Call::SetDebugLogging.check(self.state)?;
+        self.log_filter.set(logging_on, categories)
+    }
+
+    /// fmi2SetupExperiment. The tolerance is ignored: the integration is exact or fixed-step.
+    pub fn setup_experiment(&mut self, start_time: f64, stop_time: Option<f64>) -> FmiResult {
+        Call::SetupExperiment.check(self.state)?;
+        if !start_time.is_finite() {
+            return Err(FmiError::error(format!("startTime = {start_time}: must be finite")));
+        }
+        if let Some(stop) = stop_time {
+            if !(stop >= start_time) {
+                return Err(FmiError::error(format!("stopTime = {stop}: must be finite and >= startTime = {start_time}")));
+            }
+        }
+        self.settings.experiment = Experiment { start_time, stop_time };
+        Ok(())
+    }
+
+    /// fmi2EnterInitializationMode.
+    pub fn enter_initialization_mode(&mut self) -> FmiResult {
+        Call::EnterInitializationMode.check(self.state)?;
+        self.state = ModelState::InitializationMode;
+        Ok(())
+    }
+
+    /// fmi2ExitInitializationMode: the first use of every parameter, so the cross-variable
+    /// validity rules of SPEC §8 are checked here.
+    pub fn exit_initialization_mode(&mut self) -> FmiResult {
+        Call::ExitInitializationMode.check(self.state)?;
+        self.current_outputs()?;
+        self.warn_once_about_range()?;
+        self.state = ModelState::StepComplete;
+        self.log(Status::Ok, &format!("fmi2ExitInitializationMode: initialized at t = {}", self.settings.experiment.start_time));
+        Ok(())
+    }
+
+    /// fmi2Terminate.
+    pub fn terminate(&mut self) -> FmiResult {
+        Call::Terminate.check(self.state)?;
+        self.state = ModelState::Terminated;
+        self.log(Status::Ok, "fmi2Terminate: terminated");
+        Ok(())
+    }
+
+    /// fmi2Reset: back to the state just after fmi2Instantiate, with the start values.
+    pub fn reset(&mut self) -> FmiResult {
+        Call::Reset.check(self.state)?;
+        self.settings = Settings::default();
+        self.simulation = None;
+        self.parameters_changed = false;
+        self.outputs = None;
+        self.warned = Diagnostics::default();
+        self.terminated = false;
+        self.state = ModelState::Instantiated;
+        self.log(Status::Ok, "fmi2Reset: back to the instantiated state with start values");
+        Ok(())
+    }
+
+    /// The simulation, built or updated for the current parameters.
+    fn simulation(&mut self) -> FmiResult<&mut Simulation> {
+        let settings = &self.settings;
+        match &mut self.simulation {
+            Some(simulation) if self.parameters_changed => simulation.set_parameters(&settings.params)?,
+            Some(_) => {}
+            None => self.simulation = Some(Simulation::new(&settings.params, settings.experiment.start_time)?),
+        }
+        self.parameters_changed = false;
+        Ok(self.simulation.as_mut().expect("built above"))
+    }
+
+    fn current_outputs(&mut self) -> FmiResult<Outputs> {
+        if let Some(outputs) = self.outputs {
+            return Ok(outputs);
+        }
+        let inputs = self.settings.inputs;
+        let outputs = self.simulation()?.outputs(inputs);
+        self.outputs = Some(outputs);
+        Ok(outputs)
+    }
+
+    /// Logs each out-of-range condition of SPEC §8 the first time it occurs.
+    fn warn_once_about_range(&mut self) -> FmiResult {
+        let now = self.current_outputs()?.diagnostics;
+        let time = self.simulation.as_ref().map_or(0.0, Simulation::time);
+        let g = self.settings.params.g;
+        let checks = [
+            (now.lateral_acceleration_high && !self.warned.lateral_acceleration_high, format!("|a_y| exceeds 0.5*g = {} m/s2 at t = {time}: the linear tire model is out of its range", 0.5 * g)),
+            (now.attack_angle_high && !self.warned.attack_angle_high, format!("an axle attack angle exceeds 0.1 rad at t = {time}: the linear tire model is out of its range")),
+            (now.wheel_lifted && !self.warned.wheel_lifted, format!("a wheel lifts off (tire load <= 0) at t = {time}")),
+            (now.beyond_critical_speed && !self.warned.beyond_critical_speed, format!("u = {} m/s is at or beyond the critical speed: no steady state exists, yaw_gain_ss is 0", self.settings.inputs.u)),
+        ];
+        for (due, message) in checks {
+            if due {
+                self.log(Status::Warning, &message);
+            }
+        }
+        self.warned.lateral_acceleration_high |= now.lateral_acceleration_high;
+        self.warned.attack_angle_high |= now.attack_angle_high;
+        self.warned.wheel_lifted |= now.wheel_lifted;
+        self.warned.beyond_critical_speed |= now.beyond_critical_speed;
+        Ok(())
+    }
+
+    fn find(base_type: BaseType, vr: u32) -> FmiResult<&'static Variable> {
+        variables::find(base_type, vr)
+            .ok_or_else(|| FmiError::error(format!("unknown value reference {vr} for type {base_type:?}")))
+    }
+
+    /// fmi2GetReal.
+    pub fn get_real(&mut self, vrs: &[u32], values: &mut [f64]) -> FmiResult {
+        Call::GetReal.check(self.state)?;
+        for (vr, value) in vrs.iter().zip(values.iter_mut()) {
+            let variable = Self::find(BaseType::Real, *vr)?;
+            *value = self.real_value(variable)?;
+        }
+        Ok(())
+    }
+
+    fn real_value(&mut self, variable: &Variable) -> FmiResult<f64> {
+        Ok(match variable.binding {
+            Binding::Input(Input::Delta) => self.settings.inputs.delta,
+            Binding::Input(Input::U) => self.settings.inputs.u,
+            Binding::Parameter(p) => self.settings.params.real(p),
+            Binding::Calculated(which) => {
+                let handling = *self.simulation()?.handling();
+                match which {
+                    Calculated::KUs => handling.k_us,
+                    Calculated::RollGradient => handling.roll_gradient,
+                    Calculated::UChar => handling.u_char,
+                    Calculated::UCrit => handling.u_crit,
+                }
+            }
+            Binding::Output(which) => output_value(&self.current_outputs()?, which),
+            Binding::Structural(_) => unreachable!("structural parameters are Integer or Boolean"),
+        })
+    }
+
+    /// fmi2SetReal: each value is checked against its own rule at once (SPEC §8); rules across
+    /// variables are checked where the values are first used.
+    pub fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> FmiResult {
+        Call::SetReal.check(self.state)?;
+        for (vr, value) in vrs.iter().zip(values) {
+            let variable = Self::find(BaseType::Real, *vr)?;
+            let value = *value;
+            match variable.binding {
+                Binding::Input(Input::Delta) => {
+                    check_steer(value)?;
+                    self.settings.inputs.delta = value;
+                }
+                Binding::Input(Input::U) => {
+                    check_speed(value)?;
+                    self.settings.inputs.u = value;
+                }
+                Binding::Parameter(p) => {
+                    check_real_parameter(p, value)?;
+                    self.settings.params.set_real(p, value);
+                    self.parameters_changed = true;
+                }
+                Binding::Calculated(_) | Binding::Output(_) | Binding::Structural(_) => {
+                    return Err(not_settable(variable));
+                }
+            }
+            self.outputs = None;
+        }
+        Ok(())
+    }
+
+    /// Structural parameters may only change before initialization ends (variability fixed).
+    fn check_structural_settable(&self, variable: &Variable) -> FmiResult {
+        match self.state {
+            ModelState::Instantiated | ModelState::InitializationMode => Ok(()),
+            _ => Err(FmiError::error(format!(
+                "{} is a structural parameter (variability fixed): it can only be set before fmi2ExitInitializationMode",
+                variable.name
+            ))),
+        }
+    }
+
+    /// fmi2GetInteger.
+    pub fn get_integer(&mut self, vrs: &[u32], values: &mut [i32]) -> FmiResult {
+        Call::GetInteger.check(self.state)?;
+        for (vr, value) in vrs.iter().zip(values.iter_mut()) {
+            let variable = Self::find(BaseType::Integer, *vr)?;
+            let params = &self.settings.params;
+            *value = match variable.binding {
+                Binding::Structural(Structural::LoadTransfer) => params.load_transfer as i32,
+                Binding::Structural(Structural::Maneuver) => params.maneuver as i32,
+                _ => unreachable!("the Integer variables are load_transfer and maneuver"),
+            };
+        }
+        Ok(())
+    }
+
+    /// fmi2SetInteger.
+    pub fn set_integer(&mut self, vrs: &[u32], values: &[i32]) -> FmiResult {
+        Call::SetInteger.check(self.state)?;
+        for (vr, value) in vrs.iter().zip(values) {
+            let variable = Self::find(BaseType::Integer, *vr)?;
+            self.check_structural_settable(variable)?;
+            let invalid = |rule: &str| FmiError::error(format!("{} = {value}: {rule}", variable.name));
+            match variable.binding {
+                Binding::Structural(Structural::LoadTransfer) => {
+                    self.settings.params.load_transfer = LoadTransfer::from_code(*value)
+                        .ok_or_else(|| invalid("must be 1 (elastic) or 2 (the report's part 3 code)"))?;
+                }
+                Binding::Structural(Structural::Maneuver) => {
+                    self.settings.params.maneuver =
+                        ManeuverKind::from_code(*value).ok_or_else(|| invalid("must be one of 0, 1, 2, 3, 4 (SPEC section 5)"))?;
+                }
+                _ => unreachable!("the Integer variables are load_transfer and maneuver"),
+            }
+            self.parameters_changed = true;
+            self.outputs = None;
+        }
+        Ok(())
+    }
+
+    /// fmi2GetBoolean (fmi2Boolean values: 0 false, 1 true).
+    pub fn get_boolean(&mut self, vrs: &[u32], values: &mut [i32]) -> FmiResult {
+        Call::GetBoolean.check(self.state)?;
+        for (vr, value) in vrs.iter().zip(values.iter_mut()) {
+            let variable = Self::find(BaseType::Boolean, *vr)?;
+            *value = i32::from(*self.boolean_field(variable));
+        }
+        Ok(())
+    }
+
+    /// fmi2SetBoolean (any non-zero fmi2Boolean is true).
+    pub fn set_boolean(&mut self, vrs: &[u32], values: &[i32]) -> FmiResult {
+        Call::SetBoolean.check(self.state)?;
+        for (vr, value) in vrs.iter().zip(values) {
+            let variable = Self::find(BaseType::Boolean, *vr)?;
+            self.check_structural_settable(variable)?;
+            *self.boolean_field(variable) = *value != 0;
+            self.parameters_changed = true;
+            self.outputs = None;
+        }
+        Ok(())
+    }
+
+    fn boolean_field(&mut self, variable: &Variable) -> &mut bool {
+        let params = &mut self.settings.params;
+        match variable.binding {
+            Binding::Structural(Structural::RollDof) => &mut params.roll_dof,
+            Binding::Structural(Structural::LoadDependentTires) => &mut params.load_dependent_tires,
+            Binding::Structural(Structural::ClampTireLoads) => &mut params.clamp_tire_loads,
+            _ => unreachable!("the Boolean variables are the three model switches"),
+        }
+    }
+
+    /// fmi2GetString: this FMU has no String variables.
+    pub fn get_string(&mut self, vrs: &[u32]) -> FmiResult {
+        Call::GetString.check(self.state)?;
+        vrs.first().map_or(Ok(()), |vr| Self::find_string(*vr))
+    }
+
+    /// fmi2SetString: this FMU has no String variables.
+    pub fn set_string(&mut self, vrs: &[u32]) -> FmiResult {
+        Call::SetString.check(self.state)?;
+        vrs.first().map_or(Ok(()), |vr| Self::find_string(*vr))
+    }
+
+    fn find_string(vr: u32) -> FmiResult {
+        Err(FmiError::error(format!("unknown value reference {vr} for type String (this FMU has no String variables)")))
+    }
+
+    /// fmi2DoStep: integrates from the current time to currentCommunicationPoint +
+    /// communicationStepSize exactly (FMI2-RULES 10).
+    pub fn do_step(&mut self, current_point: f64, step_size: f64) -> FmiResult {
+        Call::DoStep.check(self.state)?;
+        if !(step_size.is_finite() && step_size > 0.0) {
+            return Err(FmiError::error(format!("communicationStepSize = {step_size}: must be finite and > 0")));
+        }
+        let time = self.simulation()?.time();
+        if !current_point.is_finite() || (current_point - time).abs() > time_tolerance(time) {
+            return Err(FmiError::error(format!(
+                "currentCommunicationPoint = {current_point} is not where the last step ended (t = {time})"
+            )));
+        }
+        let step_end = current_point + step_size;
+        if let Some(stop) = self.settings.experiment.stop_time {
+            if step_end > stop + time_tolerance(stop) {
+                return Err(FmiError::error(format!("the step would end at t = {step_end}, beyond stopTime = {stop}")));
+            }
+        }
+        let inputs = self.settings.inputs;
+        let stepped = self.simulation()?.step(step_end, inputs);
+        self.outputs = None;
+        match stepped {
+            Ok(()) => self.warn_once_about_range(),
+            Err(StepError::NonFinite { step_end }) => {
+                self.terminated = true;
+                let max_eig = self.current_outputs()?.max_eig_real;
+                Err(FmiError::discard(format!(
+                    "the state became non-finite in the step from t = {time} to {step_end} (largest eigenvalue real part {max_eig} 1/s at u = {} m/s: the vehicle is unstable); the outputs of t = {time} remain readable; reset the instance to run again",
+                    inputs.u
+                )))
+            }
+        }
+    }
+
+    /// fmi2GetStatus and fmi2GetIntegerStatus, fmi2GetStringStatus: no status of those kinds
+    /// exists here, since fmi2DoStep never returns fmi2Pending.
+    pub fn get_status(&mut self, kind: StatusKind) -> FmiResult {
+        Call::GetStatus.check(self.state)?;
+        Err(FmiError::error(format!("status kind {kind:?} is not provided (fmi2DoStep never returns fmi2Pending)")))
+    }
+
+    /// fmi2GetRealStatus: fmi2LastSuccessfulTime is the end of the last completed step.
+    pub fn get_real_status(&mut self, kind: StatusKind) -> FmiResult<f64> {
+        Call::GetStatus.check(self.state)?;
+        match kind {
+            StatusKind::LastSuccessfulTime => Ok(self.simulation()?.time()),
+            _ => Err(FmiError::error(format!("fmi2GetRealStatus provides fmi2LastSuccessfulTime only, not {kind:?}"))),
+        }
+    }
+
+    /// fmi2GetBooleanStatus: fmi2Terminated is true after a discarded step.
+    pub fn get_boolean_status(&mut self, kind: StatusKind) -> FmiResult<bool> {
+        Call::GetStatus.check(self.state)?;
+        match kind {
+            StatusKind::Terminated => Ok(self.terminated),
+            _ => Err(FmiError::error(format!("fmi2GetBooleanStatus provides fmi2Terminated only, not {kind:?}"))),
+        }
+    }
+}
+
+fn not_settable(variable: &Variable) -> FmiError {
+    FmiError::error(format!(
+        "{} cannot be set: its causality is {:?} (only inputs and parameters can be set)",
+        variable.name,
+        variable.binding.causality()
+    ))
+}
+
+/// The model output bound to an interface output.
+fn output_value(outputs: &Outputs, which: Output) -> f64 {
+    match which {
+        Output::V => outputs.v,
+        Output::R => outputs.r,
+        Output::P => outputs.p,
+        Output::Phi => outputs.phi,
+        Output::Beta => outputs.beta,
+        Output::AY => outputs.a_y,
+        Output::Psi => outputs.psi,
+        Output::X => outputs.x,
+        Output::Y => outputs.y,
+        Output::DeltaApplied => outputs.delta_applied,
+        Output::DeltaSw => outputs.delta_sw,
+        Output::Alpha1 => outputs.alpha1,
+        Output::Alpha2 => outputs.alpha2,
+        Output::FzFl => outputs.fz_fl,
+        Output::FzFr => outputs.fz_fr,
+        Output::FzRl => outputs.fz_rl,
+        Output::FzRr => outputs.fz_rr,
+        Output::C1 => outputs.c1,
+        Output::C2 => outputs.c2,
+        Output::Fy1 => outputs.fy1,
+        Output::Fy2 => outputs.fy2,
+        Output::YawGainSs => outputs.yaw_gain_ss,
+        Output::MaxEigReal => outputs.max_eig_real,
+    }
+}

@@ -1,0 +1,387 @@
+//! The FMI 2.0 layer through its exported C functions, in process, as an importer calls them.
+//! The logger is fmi-sys's C shim, which formats the message printf-style as importers do, so a
+//! message passed as a format string would show here.
+
+use std::ffi::{c_void, CStr, CString};
+use std::sync::{Mutex, OnceLock};
+
+use fmi_sys::fmi2::*;
+use vehicle::fmi::ffi::*;
+use vehicle::fmi::guid::GUID;
+use vehicle::fmi::variables::{by_name, VARIABLES};
+use vehicle::model::parameters::Parameters;
+use vehicle::model::simulation::{Inputs, Simulation};
+
+/// Messages seen by the logger: (instance name, level, message).
+static MESSAGES: Mutex<Vec<(String, log::Level, String)>> = Mutex::new(Vec::new());
+
+struct Recorder;
+
+impl log::Log for Recorder {
+    fn enabled(&self, _: &log::Metadata) -> bool {
+        true
+    }
+    fn log(&self, record: &log::Record) {
+        MESSAGES.lock().unwrap().push((record.target().to_string(), record.level(), record.args().to_string()));
+    }
+    fn flush(&self) {}
+}
+
+fn install_recorder() {
+    static ONCE: OnceLock<()> = OnceLock::new();
+    ONCE.get_or_init(|| {
+        log::set_logger(&Recorder).unwrap();
+        log::set_max_level(log::LevelFilter::Trace);
+    });
+}
+
+/// The messages logged for one instance name.
+fn messages(instance: &str) -> Vec<String> {
+    MESSAGES.lock().unwrap().iter().filter(|(name, ..)| name == instance).map(|(_, _, m)| m.clone()).collect()
+}
+
+fn callbacks() -> fmi2CallbackFunctions {
+    install_recorder();
+    fmi2CallbackFunctions {
+        logger: Some(fmi_sys::fmi2::logger::callback_logger_handler),
+        allocateMemory: None,
+        freeMemory: None,
+        stepFinished: None,
+        componentEnvironment: std::ptr::null_mut(),
+    }
+}
+
+/// An FMU instance, freed on drop.
+struct Fmu {
+    c: fmi2Component,
+    name: String,
+    _callbacks: Box<fmi2CallbackFunctions>,
+}
+
+impl Fmu {
+    fn try_new(name: &str, kind: fmi2Type, guid: &str, logging_on: bool) -> Option<Fmu> {
+        let callbacks = Box::new(callbacks());
+        let c_name = CString::new(name).unwrap();
+        let c_guid = CString::new(guid).unwrap();
+        let c = fmi2Instantiate(c_name.as_ptr(), kind, c_guid.as_ptr(), c"file:///tmp/a%20b".as_ptr(), &*callbacks, 0, logging_on as i32);
+        (!c.is_null()).then(|| Fmu { c, name: name.into(), _callbacks: callbacks })
+    }
+
+    fn new(name: &str) -> Fmu {
+        Self::try_new(name, fmi2Type_fmi2CoSimulation, GUID, false).expect("instantiates")
+    }
+
+    /// Setup, initialization mode and exit, at t = 0, with no stop time.
+    fn initialize(&self) -> fmi2Status {
+        assert_eq!(fmi2SetupExperiment(self.c, 0, 0.0, 0.0, 0, 0.0), fmi2Status_fmi2OK);
+        assert_eq!(fmi2EnterInitializationMode(self.c), fmi2Status_fmi2OK);
+        fmi2ExitInitializationMode(self.c)
+    }
+
+    fn vr(name: &str) -> u32 {
+        by_name(name).unwrap_or_else(|| panic!("no variable {name}")).value_reference
+    }
+
+    fn set_real(&self, name: &str, value: f64) -> fmi2Status {
+        fmi2SetReal(self.c, &Self::vr(name), 1, &value)
+    }
+
+    fn get_real(&self, name: &str) -> f64 {
+        let mut value = f64::NAN;
+        assert_eq!(fmi2GetReal(self.c, &Self::vr(name), 1, &mut value), fmi2Status_fmi2OK, "get {name}");
+        value
+    }
+
+    fn set_integer(&self, name: &str, value: i32) -> fmi2Status {
+        fmi2SetInteger(self.c, &Self::vr(name), 1, &value)
+    }
+
+    fn set_boolean(&self, name: &str, value: bool) -> fmi2Status {
+        fmi2SetBoolean(self.c, &Self::vr(name), 1, &(value as i32))
+    }
+
+    fn run(&self, steps: usize, h: f64) -> fmi2Status {
+        for k in 0..steps {
+            let status = fmi2DoStep(self.c, k as f64 * h, h, 1);
+            if status != fmi2Status_fmi2OK {
+                return status;
+            }
+        }
+        fmi2Status_fmi2OK
+    }
+
+    fn logged(&self) -> String {
+        messages(&self.name).join("\n")
+    }
+}
+
+impl Drop for Fmu {
+    fn drop(&mut self) {
+        fmi2FreeInstance(self.c);
+    }
+}
+
+#[test]
+fn platform_and_version() {
+    assert_eq!(unsafe { CStr::from_ptr(fmi2GetTypesPlatform()) }, c"default");
+    assert_eq!(unsafe { CStr::from_ptr(fmi2GetVersion()) }, c"2.0");
+}
+
+#[test]
+fn instantiate_refuses_bad_arguments_with_a_message() {
+    assert!(Fmu::try_new("wrong-guid", fmi2Type_fmi2CoSimulation, "{not-the-guid}", false).is_none());
+    assert!(messages("wrong-guid").iter().any(|m| m.contains("fmuGUID") && m.contains("{not-the-guid}")));
+    assert!(Fmu::try_new("model-exchange", fmi2Type_fmi2ModelExchange, GUID, false).is_none());
+    assert!(messages("model-exchange").iter().any(|m| m.contains("co-simulation only")));
+    assert!(Fmu::try_new("  ", fmi2Type_fmi2CoSimulation, GUID, false).is_none());
+    let cb = callbacks();
+    assert!(fmi2Instantiate(std::ptr::null(), fmi2Type_fmi2CoSimulation, c"x".as_ptr(), std::ptr::null(), &cb, 0, 0).is_null());
+    assert!(fmi2Instantiate(c"a".as_ptr(), fmi2Type_fmi2CoSimulation, std::ptr::null(), std::ptr::null(), &cb, 0, 0).is_null());
+    assert!(fmi2Instantiate(c"a".as_ptr(), fmi2Type_fmi2CoSimulation, c"x".as_ptr(), std::ptr::null(), std::ptr::null(), 0, 0).is_null());
+    let no_logger = fmi2CallbackFunctions { logger: None, ..callbacks() };
+    let guid = CString::new(GUID).unwrap();
+    assert!(fmi2Instantiate(c"a".as_ptr(), fmi2Type_fmi2CoSimulation, guid.as_ptr(), std::ptr::null(), &no_logger, 0, 0).is_null());
+    fmi2FreeInstance(std::ptr::null_mut());
+}
+
+#[test]
+fn default_run_matches_the_model_bit_for_bit() {
+    let fmu = Fmu::new("default-run");
+    assert_eq!(fmu.initialize(), fmi2Status_fmi2OK);
+    assert_eq!(fmu.run(5000, 1e-3), fmi2Status_fmi2OK);
+    let mut sim = Simulation::new(&Parameters::default(), 0.0).unwrap();
+    let inputs = Inputs { delta: 0.0, u: 26.8224 };
+    for k in 0..5000 {
+        // The same arithmetic as the FMU: the step ends at currentCommunicationPoint + h.
+        sim.step(k as f64 * 1e-3 + 1e-3, inputs).unwrap();
+    }
+    let expected = sim.outputs(inputs);
+    assert_eq!(fmu.get_real("r"), expected.r);
+    assert_eq!(fmu.get_real("phi"), expected.phi);
+    assert_eq!(fmu.get_real("y"), expected.y);
+    assert!(fmu.get_real("r").abs() > 1e-3, "the handwheel sequence turns the vehicle");
+    let mut last = 0.0;
+    assert_eq!(fmi2GetRealStatus(fmu.c, fmi2StatusKind_fmi2LastSuccessfulTime, &mut last), fmi2Status_fmi2OK);
+    assert!((last - 5.0).abs() < 1e-9);
+    assert_eq!(fmi2Terminate(fmu.c), fmi2Status_fmi2OK);
+}
+
+#[test]
+fn every_variable_is_readable_after_initialization() {
+    let fmu = Fmu::new("read-all");
+    assert_eq!(fmu.initialize(), fmi2Status_fmi2OK);
+    for v in VARIABLES.iter() {
+        let status = match v.binding.base_type() {
+            vehicle::fmi::variables::BaseType::Real => {
+                let mut x = f64::NAN;
+                let s = fmi2GetReal(fmu.c, &v.value_reference, 1, &mut x);
+                assert!(x.is_finite(), "{}", v.name);
+                s
+            }
+            vehicle::fmi::variables::BaseType::Integer => fmi2GetInteger(fmu.c, &v.value_reference, 1, &mut 0),
+            vehicle::fmi::variables::BaseType::Boolean => fmi2GetBoolean(fmu.c, &v.value_reference, 1, &mut 0),
+        };
+        assert_eq!(status, fmi2Status_fmi2OK, "{}", v.name);
+    }
+    assert!((fmu.get_real("K_us") - 2.383581e-3 - 0.03 * 1224.699399 * 0.3048 / 13964.9).abs() < 1e-6);
+}
+
+#[test]
+fn illegal_call_sequence_is_an_error_naming_call_and_state() {
+    let fmu = Fmu::new("sequence");
+    assert_eq!(fmi2DoStep(fmu.c, 0.0, 1e-3, 1), fmi2Status_fmi2Error);
+    let log = fmu.logged();
+    assert!(log.contains("fmi2DoStep") && log.contains("Instantiated"), "{log}");
+    // After an error only reset (or free) helps.
+    assert_eq!(fmu.set_real("delta", 0.01), fmi2Status_fmi2Error);
+    assert_eq!(fmi2Reset(fmu.c), fmi2Status_fmi2OK);
+    assert_eq!(fmu.initialize(), fmi2Status_fmi2OK);
+    assert_eq!(fmu.run(10, 1e-3), fmi2Status_fmi2OK);
+    assert_eq!(fmi2ExitInitializationMode(fmu.c), fmi2Status_fmi2Error);
+}
+
+#[test]
+fn unknown_value_references_are_errors() {
+    let fmu = Fmu::new("unknown-vr");
+    assert_eq!(fmu.initialize(), fmi2Status_fmi2OK);
+    let mut x = 0.0;
+    assert_eq!(fmi2GetReal(fmu.c, &9999, 1, &mut x), fmi2Status_fmi2Error);
+    assert!(fmu.logged().contains("unknown value reference 9999"));
+    fmi2Reset(fmu.c);
+    assert_eq!(fmi2GetString(fmu.c, &0, 1, &mut std::ptr::null()), fmi2Status_fmi2Error);
+}
+
+#[test]
+fn null_arrays_are_refused_unless_empty() {
+    let fmu = Fmu::new("null-arrays");
+    assert_eq!(fmu.initialize(), fmi2Status_fmi2OK);
+    assert_eq!(fmi2GetReal(fmu.c, std::ptr::null(), 0, std::ptr::null_mut()), fmi2Status_fmi2OK);
+    assert_eq!(fmi2SetReal(fmu.c, std::ptr::null(), 0, std::ptr::null()), fmi2Status_fmi2OK);
+    assert_eq!(fmi2GetReal(fmu.c, std::ptr::null(), 2, std::ptr::null_mut()), fmi2Status_fmi2Error);
+    assert!(fmu.logged().contains("vr[] is NULL"));
+    assert_eq!(fmi2DoStep(std::ptr::null_mut(), 0.0, 1e-3, 1), fmi2Status_fmi2Error);
+}
+
+/// A value set before initialization that a rule refuses, at the call or at ExitInitializationMode.
+fn assert_refused(case: &str, set: impl Fn(&Fmu) -> fmi2Status, variable: &str) {
+    let fmu = Fmu::new(case);
+    let status = match set(&fmu) {
+        status if status == fmi2Status_fmi2OK => fmu.initialize(),
+        refused => refused,
+    };
+    assert_eq!(status, fmi2Status_fmi2Error, "{case}");
+    let log = fmu.logged();
+    assert!(log.contains(variable), "{case}: the message names {variable}: {log}");
+}
+
+#[test]
+fn bad_input_is_refused_naming_variable_value_and_rule() {
+    assert_refused("u-slow", |f| f.set_real("u", 0.5), "u = 0.5: must be finite and >= 1 m/s");
+    assert_refused("u-negative", |f| f.set_real("u", -3.0), "u = -3");
+    assert_refused("m-nan", |f| f.set_real("m", f64::NAN), "m = NaN");
+    assert_refused("m-zero", |f| f.set_real("m", 0.0), "m = 0");
+    assert_refused("ms-above-m", |f| f.set_real("m_s", 2000.0), "m_s = 2000: must be <= m");
+    assert_refused("iz", |f| f.set_real("I_z", -1.0), "I_z = -1");
+    assert_refused("ix", |f| f.set_real("I_x", 0.0), "I_x = 0");
+    assert_refused("track", |f| f.set_real("t", 0.0), "t = 0");
+    assert_refused("x1", |f| f.set_real("x1", -0.1), "x1 = -0.1");
+    assert_refused("x2", |f| f.set_real("x2", 0.0), "x2 = 0");
+    assert_refused("k-phi", |f| f.set_real("h", -2.0), "K_phi_f + K_phi_r + m_s*g*h");
+    assert_refused("c-f", |f| f.set_real("C_f", -5.0), "C_f = -5");
+    assert_refused("c-r-zero", |f| f.set_real("C_r", 0.0), "C_r = 0: must be > 0 with linear tires");
+    assert_refused("tire-a", |f| f.set_real("tire_a", -1.0), "tire_a = -1");
+    assert_refused("tire-b", |f| f.set_real("tire_b", -1.0), "tire_b = -1");
+    assert_refused("fraction", |f| f.set_real("front_weight_fraction", 1.5), "front_weight_fraction = 1.5");
+    assert_refused("maneuver", |f| f.set_integer("maneuver", 7), "maneuver = 7");
+    assert_refused("load-transfer", |f| f.set_integer("load_transfer", 0), "load_transfer = 0");
+    assert_refused("inf-delta", |f| f.set_real("delta", f64::INFINITY), "delta = inf");
+    assert_refused("calculated", |f| f.set_real("K_us", 1.0), "K_us cannot be set");
+    assert_refused("output", |f| f.set_real("r", 1.0), "r cannot be set");
+}
+
+#[test]
+fn bad_steps_are_refused() {
+    for (case, tc, h) in [("step-zero", 0.0, 0.0), ("step-negative", 0.0, -1e-3), ("step-nan", 0.0, f64::NAN), ("wrong-point", 0.5, 1e-3)] {
+        let fmu = Fmu::new(case);
+        assert_eq!(fmu.initialize(), fmi2Status_fmi2OK);
+        assert_eq!(fmi2DoStep(fmu.c, tc, h, 1), fmi2Status_fmi2Error, "{case}");
+        assert!(fmu.logged().contains("fmi2DoStep"), "{case}");
+    }
+    // A communication point that differs in its last bits is the same point.
+    let fmu = Fmu::new("jitter");
+    assert_eq!(fmu.initialize(), fmi2Status_fmi2OK);
+    assert_eq!(fmi2DoStep(fmu.c, 0.0, 0.1, 1), fmi2Status_fmi2OK);
+    assert_eq!(fmi2DoStep(fmu.c, 0.1 + 1e-15, 0.1, 1), fmi2Status_fmi2OK);
+}
+
+#[test]
+fn stepping_past_the_stop_time_is_an_error() {
+    let fmu = Fmu::new("stop-time");
+    assert_eq!(fmi2SetupExperiment(fmu.c, 0, 0.0, 0.0, 1, 1.0), fmi2Status_fmi2OK);
+    assert_eq!(fmi2EnterInitializationMode(fmu.c), fmi2Status_fmi2OK);
+    assert_eq!(fmi2ExitInitializationMode(fmu.c), fmi2Status_fmi2OK);
+    assert_eq!(fmu.run(10, 0.1), fmi2Status_fmi2OK);
+    assert_eq!(fmi2DoStep(fmu.c, 1.0, 0.1, 1), fmi2Status_fmi2Error);
+    assert!(fmu.logged().contains("beyond stopTime"));
+}
+
+#[test]
+fn unstable_vehicle_discards_the_step_and_keeps_finite_outputs() {
+    let fmu = Fmu::new("unstable");
+    assert_eq!(fmu.set_real("eps1", -0.2), fmi2Status_fmi2OK);
+    assert_eq!(fmu.set_real("eps2", 0.2), fmi2Status_fmi2OK);
+    assert_eq!(fmu.set_real("C_r", 5000.0), fmi2Status_fmi2OK);
+    assert_eq!(fmu.set_integer("maneuver", 2), fmi2Status_fmi2OK);
+    assert_eq!(fmu.set_real("u", 100.0), fmi2Status_fmi2OK);
+    assert_eq!(fmu.initialize(), fmi2Status_fmi2OK);
+    assert_eq!(fmu.run(100_000, 0.1), fmi2Status_fmi2Discard);
+    assert!(fmu.logged().contains("non-finite"), "{}", fmu.logged());
+    assert!(fmu.get_real("r").is_finite() && fmu.get_real("v").is_finite());
+    let mut terminated = 0;
+    assert_eq!(fmi2GetBooleanStatus(fmu.c, fmi2StatusKind_fmi2Terminated, &mut terminated), fmi2Status_fmi2OK);
+    assert_eq!(terminated, 1);
+}
+
+#[test]
+fn structural_parameters_are_fixed_after_initialization_and_tunables_are_not() {
+    let fmu = Fmu::new("variability");
+    assert_eq!(fmu.set_boolean("roll_dof", false), fmi2Status_fmi2OK);
+    assert_eq!(fmu.initialize(), fmi2Status_fmi2OK);
+    let mut roll = 1;
+    assert_eq!(fmi2GetBoolean(fmu.c, &Fmu::vr("roll_dof"), 1, &mut roll), fmi2Status_fmi2OK);
+    assert_eq!(roll, 0);
+    assert!((fmu.get_real("K_us") - 2.383581e-3).abs() < 1e-8, "2-DoF K_us");
+    assert_eq!(fmu.set_real("eps2", 0.0), fmi2Status_fmi2OK);
+    assert_eq!(fmu.set_real("u", 13.4112), fmi2Status_fmi2OK);
+    assert_eq!(fmu.run(1, 1e-3), fmi2Status_fmi2OK);
+    assert_eq!(fmu.set_boolean("roll_dof", true), fmi2Status_fmi2Error);
+    assert!(fmu.logged().contains("structural parameter"));
+}
+
+#[test]
+fn two_instances_are_independent() {
+    let a = Fmu::new("instance-a");
+    let b = Fmu::new("instance-b");
+    assert_eq!(b.set_real("u", 13.4112), fmi2Status_fmi2OK);
+    assert_eq!(a.initialize(), fmi2Status_fmi2OK);
+    assert_eq!(b.initialize(), fmi2Status_fmi2OK);
+    assert_eq!(a.run(3000, 1e-3), fmi2Status_fmi2OK);
+    let alone = Fmu::new("instance-alone");
+    assert_eq!(alone.initialize(), fmi2Status_fmi2OK);
+    assert_eq!(alone.run(3000, 1e-3), fmi2Status_fmi2OK);
+    assert_eq!(b.run(3000, 1e-3), fmi2Status_fmi2OK);
+    assert_eq!(a.get_real("r"), alone.get_real("r"));
+    assert_ne!(a.get_real("r"), b.get_real("r"));
+}
+
+#[test]
+fn reset_restores_start_values_and_reruns_identically() {
+    let fmu = Fmu::new("reset");
+    assert_eq!(fmu.set_real("u", 13.4112), fmi2Status_fmi2OK);
+    assert_eq!(fmu.initialize(), fmi2Status_fmi2OK);
+    assert_eq!(fmu.run(2000, 1e-3), fmi2Status_fmi2OK);
+    assert_eq!(fmi2Reset(fmu.c), fmi2Status_fmi2OK);
+    assert_eq!(fmu.initialize(), fmi2Status_fmi2OK);
+    assert_eq!(fmu.get_real("u"), 26.8224);
+    assert_eq!(fmu.get_real("r"), 0.0);
+    assert_eq!(fmu.run(2000, 1e-3), fmi2Status_fmi2OK);
+    let fresh = Fmu::new("reset-fresh");
+    assert_eq!(fresh.initialize(), fmi2Status_fmi2OK);
+    assert_eq!(fresh.run(2000, 1e-3), fmi2Status_fmi2OK);
+    assert_eq!(fmu.get_real("r"), fresh.get_real("r"));
+}
+
+#[test]
+fn log_text_with_percent_signs_is_never_a_format() {
+    let fmu = Fmu::new("percent");
+    let category = CString::new("log%s%n%d#").unwrap();
+    let categories = [category.as_ptr()];
+    assert_eq!(fmi2SetDebugLogging(fmu.c, 1, 1, categories.as_ptr()), fmi2Status_fmi2Error);
+    let log = fmu.logged();
+    assert!(log.contains("unknown log category 'log%s%n%d##'"), "{log}");
+}
+
+#[test]
+fn debug_logging_enables_warnings() {
+    let fmu = Fmu::try_new("warnings", fmi2Type_fmi2CoSimulation, GUID, true).unwrap();
+    assert_eq!(fmu.set_real("maneuver_amplitude", 0.3), fmi2Status_fmi2OK);
+    assert_eq!(fmu.initialize(), fmi2Status_fmi2OK);
+    assert_eq!(fmu.run(3000, 1e-3), fmi2Status_fmi2OK);
+    let log = fmu.logged();
+    assert!(log.contains("|a_y| exceeds"), "{log}");
+    assert_eq!(log.matches("|a_y| exceeds").count(), 1, "warned once");
+    let quiet = Fmu::new("no-warnings");
+    assert_eq!(quiet.set_real("maneuver_amplitude", 0.3), fmi2Status_fmi2OK);
+    assert_eq!(quiet.initialize(), fmi2Status_fmi2OK);
+    assert_eq!(quiet.run(3000, 1e-3), fmi2Status_fmi2OK);
+    assert!(!quiet.logged().contains("|a_y|"));
+}
+
+#[test]
+fn unsupported_capabilities_say_so() {
+    let fmu = Fmu::new("capabilities");
+    let mut state: fmi2FMUstate = std::ptr::null_mut::<c_void>();
+    assert_eq!(fmi2GetFMUstate(fmu.c, &mut state), fmi2Status_fmi2Error);
+    assert!(fmu.logged().contains("canGetAndSetFMUstate"));
+    assert_eq!(fmi2FreeFMUstate(fmu.c, &mut state), fmi2Status_fmi2OK, "freeing NULL is a no-op");
+}
