@@ -5,6 +5,9 @@
 //! status. Each signature is checked at compile time against the official header's `fmi2…TYPE`.
 #![allow(unsafe_code)]
 #![allow(non_snake_case, non_upper_case_globals)]
+// The exports take raw pointers because the C standard defines them; their validity is the
+// importer's contract (FMI 2.0 §2.1.2), checked for NULL here before any use.
+#![allow(clippy::not_unsafe_ptr_arg_deref)]
 
 use std::ffi::{c_char, c_int, c_void, CStr, CString};
 use std::panic::{catch_unwind, AssertUnwindSafe};

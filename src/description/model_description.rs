@@ -1,0 +1,670 @@
+//! `modelDescription.xml` (FMI 2.0 §2.2) generated from the variable table.
+//!
+//! The description is built as an [`Fmi2ModelDescription`] and written by fmi-schema, then passed
+//! through four small, explicit post-processing steps for what fmi-schema 0.8 gets wrong or
+//! cannot express (see FMI2-RULES "Known limits of fmi-schema 0.8"), each with its own test:
+//!
+//! 1. `drop_empty_derivatives`: fmi-schema always writes `<Derivatives/>`; the XSD requires at
+//!    least one `<Unknown>` inside it, and a co-simulation-only FMU lists none (§2.2.8).
+//! 2. `order_root_children`: fmi-schema writes `LogCategories` and `DefaultExperiment` before
+//!    `UnitDefinitions` and `TypeDefinitions`; the XSD sequence of `fmiModelDescription` (§2.2.1)
+//!    puts them after (fmpy validate: "Element 'UnitDefinitions': This element is not expected").
+//! 3. `mark_empty_dependencies`: fmi-schema omits `dependencies` when the list is empty, which
+//!    §2.2.8 reads as "depends on all knowns"; every list here is explicit, so an empty one is
+//!    written as `dependencies=""` ("depends on none").
+//! 4. `indent`: one element per line, so that diffs of the checked-in file are readable.
+//!
+//! The output is deterministic (no `generationDateAndTime`), and the GUID is a name-based UUID of
+//! the text written with an empty GUID, so that the checked-in file can be compared with what the
+//! table generates (FMI2-RULES "GUID and freshness").
+
+use fmi_schema::fmi2::{
+    BaseUnit, Boolean, Category, Causality, CoSimulation, DefaultExperiment, DisplayUnit, Fmi2ModelDescription,
+    Fmi2Unit, Fmi2VariableDependency, Initial, InitialUnknowns, Integer, IntegerAttributes, LogCategories,
+    ModelStructure, ModelVariables, Outputs, Real, RealAttributes, ScalarVariable, ScalarVariableElement, SimpleType,
+    SimpleTypeElement, TypeDefinitions, UnitDefinitions, Variability,
+};
+use fmi_schema::traits::FmiModelDescription;
+use uuid::Uuid;
+
+use crate::fmi::logging::LogCategory;
+use crate::fmi::units::Unit;
+use crate::fmi::variables::{self, BaseType, Binding, StartValue, Structural, Variable, VARIABLES};
+
+/// The model identifier: the shared library's name inside the FMU (FMI 2.0 §2.2.1, §4.3.1).
+pub const MODEL_IDENTIFIER: &str = "vehicle";
+
+/// What the codegen binary and the freshness test say when the checked-in file is out of date.
+pub const STALE_MESSAGE: &str = "modelDescription.xml is stale: run cargo xtask model-description";
+
+/// The XML declaration: FMI 2.0 §2.2 requires UTF-8.
+const XML_DECLARATION: &str = r#"<?xml version="1.0" encoding="UTF-8"?>"#;
+
+/// Two spaces per nesting level in the written file.
+const INDENT: &str = "  ";
+
+/// The children of `fmiModelDescription` in the order of its XSD sequence (FMI 2.0 §2.2.1).
+const ROOT_CHILD_ORDER: [&str; 9] = [
+    "ModelExchange",
+    "CoSimulation",
+    "UnitDefinitions",
+    "TypeDefinitions",
+    "LogCategories",
+    "DefaultExperiment",
+    "VendorAnnotations",
+    "ModelVariables",
+    "ModelStructure",
+];
+
+/// The complete `modelDescription.xml`, GUID included.
+pub fn model_description_xml() -> String {
+    let without_guid = render(&description(String::new()));
+    render(&description(guid_of(&without_guid)))
+}
+
+/// The GUID for a description whose `guid` attribute is empty: `{` + UUID v5 of that text + `}`.
+///
+/// FMI 2.0 §2.2.1 only asks the GUID to change whenever the description changes; a hash of the
+/// content does that and keeps the output deterministic.
+pub fn guid_of(xml_with_empty_guid: &str) -> String {
+    format!("{{{}}}", Uuid::new_v5(&Uuid::NAMESPACE_URL, xml_with_empty_guid.as_bytes()))
+}
+
+/// Serializes with fmi-schema and applies the post-processing steps of the module docs.
+fn render(description: &Fmi2ModelDescription) -> String {
+    let compact = description.serialize().expect("fmi-schema serializes a description built in memory");
+    let tags = order_root_children(drop_empty_derivatives(split_tags(&compact)));
+    let tags: Vec<String> = tags.iter().map(|tag| mark_empty_dependencies(tag)).collect();
+    format!("{XML_DECLARATION}\n{}", indent(&tags))
+}
+
+/// The in-memory description (FMI 2.0 §2.2.1 attributes, then the elements in XSD order).
+fn description(guid: String) -> Fmi2ModelDescription {
+    Fmi2ModelDescription {
+        fmi_version: "2.0".into(),
+        model_name: "vehicle".into(),
+        guid,
+        description: Some(env!("CARGO_PKG_DESCRIPTION").into()),
+        author: Some("vehicle.fmu developers".into()),
+        version: Some(env!("CARGO_PKG_VERSION").into()),
+        license: Some(env!("CARGO_PKG_LICENSE").into()),
+        generation_tool: Some("vehicle-codegen".into()),
+        variable_naming_convention: Some("flat".into()),
+        co_simulation: Some(co_simulation()),
+        log_categories: Some(LogCategories {
+            categories: LogCategory::ALL
+                .iter()
+                .map(|category| Category {
+                    name: category.name().into(),
+                    description: Some(category.description().into()),
+                })
+                .collect(),
+        }),
+        default_experiment: Some(DefaultExperiment {
+            start_time: Some(0.0),
+            stop_time: Some(10.0),
+            tolerance: None,
+            step_size: Some(0.001),
+        }),
+        unit_definitions: Some(UnitDefinitions {
+            units: Unit::ALL.iter().map(|&unit| unit_definition(unit)).collect(),
+        }),
+        type_definitions: Some(TypeDefinitions { types: simple_types() }),
+        model_variables: ModelVariables { variables: VARIABLES.iter().map(scalar_variable).collect() },
+        model_structure: model_structure(),
+        ..Default::default()
+    }
+}
+
+/// The co-simulation capabilities (FMI 2.0 §4.3.1). State get/set is not offered, and the memory
+/// callbacks are not used because Rust allocates with its own allocator.
+fn co_simulation() -> CoSimulation {
+    CoSimulation {
+        model_identifier: MODEL_IDENTIFIER.into(),
+        needs_execution_tool: Some(false),
+        can_handle_variable_communication_step_size: Some(true),
+        can_interpolate_inputs: Some(false),
+        max_output_derivative_order: Some(0),
+        can_run_asynchronuously: None,
+        can_be_instantiated_only_once_per_process: Some(false),
+        can_not_use_memory_management_functions: Some(true),
+        can_get_and_set_fmu_state: Some(false),
+        can_serialize_fmu_state: Some(false),
+        provides_directional_derivative: Some(false),
+        source_files: None,
+    }
+}
+
+/// A `<Unit>` with its SI base-unit exponents (zeros left out) and display units (FMI 2.0 §2.2.2).
+fn unit_definition(unit: Unit) -> Fmi2Unit {
+    let exponents = unit.base();
+    let nonzero = |exponent: i32| (exponent != 0).then_some(exponent);
+    Fmi2Unit {
+        name: unit.name().into(),
+        base_unit: Some(BaseUnit {
+            kg: nonzero(exponents.kg),
+            m: nonzero(exponents.m),
+            s: nonzero(exponents.s),
+            rad: nonzero(exponents.rad),
+            ..Default::default()
+        }),
+        display_unit: unit
+            .display_units()
+            .iter()
+            .map(|display| DisplayUnit {
+                name: display.name.into(),
+                factor: Some(display.factor),
+                ..Default::default()
+            })
+            .collect(),
+    }
+}
+
+/// The units used by at least one Real, in `Unit::ALL` order.
+fn units_in_use() -> impl Iterator<Item = Unit> {
+    Unit::ALL.into_iter().filter(|unit| VARIABLES.iter().any(|v| v.unit == Some(*unit)))
+}
+
+/// The declared types (FMI 2.0 §2.2.3): fmi-schema's `<Real>` variable element has no `unit`,
+/// `min` or `max`, so units reach the variables through one Real type per unit, and the Integer
+/// ranges through one Integer type per structural Integer.
+fn simple_types() -> Vec<SimpleType> {
+    let real_types = units_in_use().map(|unit| SimpleType {
+        name: unit.quantity().into(),
+        description: None,
+        elem: SimpleTypeElement::Real(RealAttributes {
+            quantity: Some(unit.quantity().into()),
+            unit: Some(unit.name().into()),
+            display_unit: unit.display_units().first().map(|display| display.name.into()),
+            ..Default::default()
+        }),
+    });
+    let integer_types = VARIABLES.iter().filter_map(|v| {
+        let (min, max) = v.binding.integer_range()?;
+        Some(SimpleType {
+            name: integer_type_name(v.binding)?.into(),
+            description: Some(format!("Range of {}", v.name)),
+            elem: SimpleTypeElement::Integer(IntegerAttributes {
+                quantity: None,
+                min: Some(min.into()),
+                max: Some(max.into()),
+            }),
+        })
+    });
+    real_types.chain(integer_types).collect()
+}
+
+/// The declared type of a structural Integer, which carries its range.
+fn integer_type_name(binding: Binding) -> Option<&'static str> {
+    match binding {
+        Binding::Structural(Structural::LoadTransfer) => Some("LoadTransferMode"),
+        Binding::Structural(Structural::Maneuver) => Some("ManeuverCode"),
+        _ => None,
+    }
+}
+
+/// One `<ScalarVariable>` (FMI 2.0 §2.2.7). `variability` is always written; parameters are
+/// `initial="exact"` with a start, inputs have a start but no `initial`, and calculated
+/// parameters and outputs are `initial="calculated"` without a start.
+fn scalar_variable(variable: &Variable) -> ScalarVariable {
+    let initial = match variable.binding.causality() {
+        variables::Causality::Input => None,
+        variables::Causality::Parameter => Some(Initial::Exact),
+        variables::Causality::CalculatedParameter | variables::Causality::Output => Some(Initial::Calculated),
+    };
+    ScalarVariable {
+        name: variable.name.into(),
+        value_reference: variable.value_reference,
+        description: Some(variable.description.into()),
+        causality: causality(variable.binding),
+        variability: Some(variability(variable.binding)),
+        initial,
+        elem: variable_element(variable),
+    }
+}
+
+/// The FMI 2.0 causality of a binding (its `Display` is the XML spelling).
+pub(super) fn causality(binding: Binding) -> Causality {
+    match binding.causality() {
+        variables::Causality::Input => Causality::Input,
+        variables::Causality::Parameter => Causality::Parameter,
+        variables::Causality::CalculatedParameter => Causality::CalculatedParameter,
+        variables::Causality::Output => Causality::Output,
+    }
+}
+
+/// The FMI 2.0 variability of a binding (its `Display` is the XML spelling).
+pub(super) fn variability(binding: Binding) -> Variability {
+    match binding.variability() {
+        variables::Variability::Fixed => Variability::Fixed,
+        variables::Variability::Tunable => Variability::Tunable,
+        variables::Variability::Continuous => Variability::Continuous,
+    }
+}
+
+/// The typed child of a `<ScalarVariable>`: its declared type and start value.
+fn variable_element(variable: &Variable) -> ScalarVariableElement {
+    let start = variable.binding.start();
+    match variable.binding.base_type() {
+        BaseType::Real => ScalarVariableElement::Real(Real {
+            declared_type: variable.unit.map(|unit| unit.quantity().into()),
+            start: start.map(|s| match s {
+                StartValue::Real(value) => value,
+                other => mismatched_start(variable, other),
+            }),
+            ..Default::default()
+        }),
+        BaseType::Integer => ScalarVariableElement::Integer(Integer {
+            declared_type: integer_type_name(variable.binding).map(Into::into),
+            start: start.map(|s| match s {
+                StartValue::Integer(value) => value,
+                other => mismatched_start(variable, other),
+            }),
+        }),
+        BaseType::Boolean => ScalarVariableElement::Boolean(Boolean {
+            declared_type: None,
+            start: start.map(|s| match s {
+                StartValue::Boolean(value) => value,
+                other => mismatched_start(variable, other),
+            }),
+        }),
+    }
+}
+
+/// A start value of the wrong base type: a bug in the variable table.
+fn mismatched_start<T>(variable: &Variable, start: StartValue) -> T {
+    panic!("{}: start value {start:?} does not match its base type", variable.name)
+}
+
+/// The 1-based position of a variable in `<ModelVariables>`: ModelStructure's `index`, which is
+/// not the value reference (FMI 2.0 §2.2.8).
+fn index_where(matches: impl Fn(&Variable) -> bool) -> u32 {
+    let position = VARIABLES.iter().position(matches).expect("the variable is in the table");
+    u32::try_from(position + 1).expect("the table has fewer than 2^32 variables")
+}
+
+/// `<ModelStructure>` (FMI 2.0 §2.2.8): the outputs with their direct feedthrough, and the
+/// initial unknowns, exactly the outputs and calculated parameters (co-simulation only, so there
+/// are no derivatives), with what each depends on at initialization.
+fn model_structure() -> ModelStructure {
+    let unknown = |variable: &Variable, mut dependencies: Vec<u32>| {
+        dependencies.sort_unstable();
+        Fmi2VariableDependency {
+            index: index_where(|v| v.name == variable.name),
+            dependencies,
+            dependencies_kind: Vec::new(),
+        }
+    };
+    let outputs = VARIABLES
+        .iter()
+        .filter_map(|v| match v.binding {
+            Binding::Output(output) => Some(unknown(
+                v,
+                output
+                    .direct_inputs()
+                    .iter()
+                    .map(|&input| index_where(|k| k.binding == Binding::Input(input)))
+                    .collect(),
+            )),
+            _ => None,
+        })
+        .collect();
+    let initial_unknowns = VARIABLES
+        .iter()
+        .filter(|v| matches!(v.binding, Binding::Output(_) | Binding::Calculated(_)))
+        .map(|v| {
+            let known_names = variables::initial_dependencies(v.binding);
+            unknown(v, known_names.iter().map(|&name| index_where(|k| k.name == name)).collect())
+        })
+        .collect();
+    ModelStructure {
+        outputs: Outputs { unknowns: outputs },
+        initial_unknowns: InitialUnknowns { unknowns: initial_unknowns },
+        ..Default::default()
+    }
+}
+
+/// Splits compact XML (as fmi-schema writes it: elements and attributes only, no text, no
+/// whitespace) into its tags. Every `<` starts a tag because attribute values are escaped.
+fn split_tags(compact: &str) -> Vec<&str> {
+    let mut tags = Vec::new();
+    let mut rest = compact;
+    while let Some(start) = rest.find('<') {
+        assert!(rest[..start].trim().is_empty(), "unexpected text in the XML: {:?}", &rest[..start]);
+        let end = start + rest[start..].find('>').expect("every tag is closed") + 1;
+        tags.push(&rest[start..end]);
+        rest = &rest[end..];
+    }
+    assert!(rest.trim().is_empty(), "unexpected text after the XML: {rest:?}");
+    tags
+}
+
+/// Post-processing step 1: removes the empty `<Derivatives/>` fmi-schema writes for a description
+/// without derivatives; the XSD does not allow it empty (FMI 2.0 §2.2.8).
+fn drop_empty_derivatives(tags: Vec<&str>) -> Vec<&str> {
+    tags.into_iter().filter(|tag| *tag != "<Derivatives/>").collect()
+}
+
+/// Post-processing step 2: sorts the root element's children (each a whole subtree of tags) into
+/// [`ROOT_CHILD_ORDER`], keeping the order of equal names.
+fn order_root_children(tags: Vec<&str>) -> Vec<&str> {
+    let [root_open, children @ .., root_close] = tags.as_slice() else {
+        panic!("the XML has a root element");
+    };
+    let mut subtrees: Vec<&[&str]> = Vec::new();
+    let (mut depth, mut subtree_start) = (0_usize, 0);
+    for (position, tag) in children.iter().enumerate() {
+        match tag_kind(tag) {
+            TagKind::Open => depth += 1,
+            TagKind::Close => depth = depth.checked_sub(1).expect("closing tags match opening tags"),
+            TagKind::Empty => {}
+        }
+        if depth == 0 {
+            subtrees.push(&children[subtree_start..=position]);
+            subtree_start = position + 1;
+        }
+    }
+    subtrees.sort_by_key(|subtree| {
+        let name = element_name(subtree[0]);
+        ROOT_CHILD_ORDER.iter().position(|&known| known == name).unwrap_or_else(|| panic!("unexpected <{name}>"))
+    });
+    std::iter::once(*root_open).chain(subtrees.concat()).chain(std::iter::once(*root_close)).collect()
+}
+
+/// Post-processing step 3: writes `dependencies=""` on an `<Unknown>` that fmi-schema wrote
+/// without it. Every dependency list of [`model_structure`] is explicit, so an empty one means
+/// "depends on none", while a missing attribute means "depends on all knowns" (FMI 2.0 §2.2.8).
+fn mark_empty_dependencies(tag: &str) -> String {
+    match tag.strip_suffix("/>") {
+        Some(attributes) if tag.starts_with("<Unknown ") && !tag.contains(" dependencies=") => {
+            format!(r#"{attributes} dependencies=""/>"#)
+        }
+        _ => tag.to_string(),
+    }
+}
+
+/// Post-processing step 4: one tag per line, indented by nesting depth, with a final newline.
+fn indent(tags: &[String]) -> String {
+    let mut out = String::new();
+    let mut depth = 0_usize;
+    for tag in tags {
+        let kind = tag_kind(tag);
+        if kind == TagKind::Close {
+            depth = depth.checked_sub(1).expect("closing tags match opening tags");
+        }
+        out.push_str(&INDENT.repeat(depth));
+        out.push_str(tag);
+        out.push('\n');
+        if kind == TagKind::Open {
+            depth += 1;
+        }
+    }
+    assert_eq!(depth, 0, "every element is closed");
+    out
+}
+
+/// What a tag does to the nesting depth.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum TagKind {
+    /// `<a ...>`: opens an element.
+    Open,
+    /// `</a>`: closes one.
+    Close,
+    /// `<a .../>`: an element without children.
+    Empty,
+}
+
+/// The kind of a tag from [`split_tags`].
+fn tag_kind(tag: &str) -> TagKind {
+    if tag.starts_with("</") {
+        TagKind::Close
+    } else if tag.ends_with("/>") {
+        TagKind::Empty
+    } else {
+        TagKind::Open
+    }
+}
+
+/// The element name of an opening or empty tag: `<Unit name="m">` → `Unit`.
+fn element_name(tag: &str) -> &str {
+    let name = tag.trim_start_matches('<');
+    name.split([' ', '/', '>']).next().unwrap_or(name)
+}
+
+#[cfg(test)]
+mod tests {
+    use std::collections::HashSet;
+    use std::str::FromStr;
+
+    use fmi_schema::fmi2::{Causality, Fmi2ModelDescription, ScalarVariableElement};
+
+    use super::*;
+
+    /// The checked-in file, as the FMU packages it.
+    const CHECKED_IN: &str = include_str!("../../modelDescription/modelDescription.xml");
+
+    fn parsed() -> Fmi2ModelDescription {
+        Fmi2ModelDescription::from_str(&model_description_xml()).expect("fmi-schema reads what it wrote")
+    }
+
+    /// The `<Unknown>` lines of one ModelStructure list, as written.
+    fn unknown_lines<'a>(xml: &'a str, list: &str) -> Vec<&'a str> {
+        let start = xml.find(&format!("<{list}>")).unwrap_or_else(|| panic!("no <{list}>"));
+        let end = start + xml[start..].find(&format!("</{list}>")).unwrap();
+        xml[start..end].lines().map(str::trim).filter(|line| line.starts_with("<Unknown")).collect()
+    }
+
+    #[test]
+    fn checked_in_model_description_is_fresh() {
+        // On failure: the variable table changed; regenerate the file, commit it.
+        assert!(CHECKED_IN == model_description_xml(), "{STALE_MESSAGE}");
+    }
+
+    #[test]
+    fn output_is_deterministic() {
+        assert_eq!(model_description_xml(), model_description_xml());
+    }
+
+    #[test]
+    fn guid_is_the_uuid_of_the_content_and_the_compiled_token() {
+        let parsed = Fmi2ModelDescription::from_str(CHECKED_IN).unwrap();
+        assert_eq!(parsed.guid, crate::fmi::guid::GUID);
+        let guid_attribute = format!(r#"guid="{}""#, parsed.guid);
+        assert_eq!(CHECKED_IN.matches(&guid_attribute).count(), 1);
+        assert_eq!(guid_of(&CHECKED_IN.replacen(&guid_attribute, r#"guid="""#, 1)), parsed.guid);
+        assert!(
+            parsed.guid.starts_with('{') && parsed.guid.ends_with('}') && parsed.guid.len() == 38,
+            "{}",
+            parsed.guid
+        );
+    }
+
+    #[test]
+    fn round_trip_keeps_every_variable_in_table_order() {
+        let md = parsed();
+        assert_eq!(md.fmi_version, "2.0");
+        assert_eq!(md.generation_date_and_time, None);
+        assert!(md.model_exchange.is_none());
+        assert_eq!(md.co_simulation.as_ref().unwrap().model_identifier, MODEL_IDENTIFIER);
+        assert_eq!(md.num_variables(), VARIABLES.len());
+        for (written, variable) in md.model_variables.variables.iter().zip(VARIABLES) {
+            assert_eq!(written.name, variable.name);
+            assert_eq!(written.value_reference, variable.value_reference);
+            assert!(written.variability.is_some(), "{}: variability is always written", variable.name);
+            let has_start = match &written.elem {
+                ScalarVariableElement::Real(real) => real.start.is_some(),
+                ScalarVariableElement::Integer(integer) => integer.start.is_some(),
+                ScalarVariableElement::Boolean(boolean) => boolean.start.is_some(),
+                other => panic!("{}: unexpected type {other:?}", variable.name),
+            };
+            let expected_initial = match written.causality {
+                Causality::Input => None,
+                Causality::Parameter => Some(Initial::Exact),
+                _ => Some(Initial::Calculated),
+            };
+            assert_eq!(written.initial, expected_initial, "{}", variable.name);
+            assert_eq!(has_start, expected_initial != Some(Initial::Calculated), "{}", variable.name);
+        }
+    }
+
+    #[test]
+    fn value_references_are_unique_per_base_type() {
+        let mut seen = HashSet::new();
+        for variable in parsed().model_variables.variables {
+            let base_type = std::mem::discriminant(&variable.elem);
+            assert!(seen.insert((base_type, variable.value_reference)), "{}: duplicate value reference", variable.name);
+        }
+    }
+
+    #[test]
+    fn declared_types_exist_and_carry_units() {
+        let md = parsed();
+        let types = &md.type_definitions.as_ref().unwrap().types;
+        let unit_names: Vec<&str> =
+            md.unit_definitions.as_ref().unwrap().units.iter().map(|u| u.name.as_str()).collect();
+        for (written, variable) in md.model_variables.variables.iter().zip(VARIABLES) {
+            let declared = match &written.elem {
+                ScalarVariableElement::Real(real) => real.declared_type.clone(),
+                ScalarVariableElement::Integer(integer) => integer.declared_type.clone(),
+                _ => None,
+            };
+            let Some(declared) = declared else {
+                assert!(variable.unit.is_none() && variable.binding.integer_range().is_none(), "{}", variable.name);
+                continue;
+            };
+            let simple_type = types.iter().find(|t| t.name == declared).unwrap_or_else(|| panic!("{declared}"));
+            match (&simple_type.elem, variable.unit) {
+                (SimpleTypeElement::Real(attributes), Some(unit)) => {
+                    assert_eq!(attributes.unit.as_deref(), Some(unit.name()));
+                    assert!(unit_names.contains(&unit.name()));
+                }
+                (SimpleTypeElement::Integer(attributes), None) => {
+                    let (min, max) = variable.binding.integer_range().unwrap();
+                    assert_eq!((attributes.min, attributes.max), (Some(min.into()), Some(max.into())));
+                }
+                other => panic!("{}: {other:?}", variable.name),
+            }
+        }
+    }
+
+    #[test]
+    fn model_structure_indices_point_at_outputs_and_calculated_parameters() {
+        let md = parsed();
+        let variables = &md.model_variables.variables;
+        let causality_at = |index: u32| &variables[index as usize - 1].causality;
+        let outputs: Vec<u32> = md.model_structure.outputs.unknowns.iter().map(|u| u.index).collect();
+        let expected_outputs: Vec<u32> =
+            (1..).zip(variables).filter(|(_, v)| v.causality == Causality::Output).map(|(i, _)| i).collect();
+        assert_eq!(outputs, expected_outputs);
+        for unknown in &md.model_structure.outputs.unknowns {
+            for &known in &unknown.dependencies {
+                assert_eq!(causality_at(known), &Causality::Input, "output {} depends on a non-input", unknown.index);
+            }
+        }
+        let initial: Vec<u32> = md.model_structure.initial_unknowns.unknowns.iter().map(|u| u.index).collect();
+        let expected_initial: Vec<u32> = (1..)
+            .zip(variables)
+            .filter(|(_, v)| matches!(v.causality, Causality::Output | Causality::CalculatedParameter))
+            .map(|(i, _)| i)
+            .collect();
+        assert_eq!(
+            initial, expected_initial,
+            "InitialUnknowns: exactly outputs + calculated parameters, in index order"
+        );
+        for unknown in &md.model_structure.initial_unknowns.unknowns {
+            assert!(unknown.dependencies.windows(2).all(|w| w[0] < w[1]), "{}: sorted, no duplicates", unknown.index);
+            for &known in &unknown.dependencies {
+                assert!(matches!(causality_at(known), Causality::Input | Causality::Parameter), "{}", unknown.index);
+            }
+        }
+        assert!(md.model_structure.derivatives.unknowns.is_empty());
+    }
+
+    #[test]
+    fn every_unknown_writes_its_dependencies_and_no_derivatives_element() {
+        let xml = model_description_xml();
+        assert!(!xml.contains("<Derivatives"), "co-simulation only: no <Derivatives> (empty is invalid)");
+        let v_index = index_where(|v| v.name == "v");
+        let v_unknown = format!(r#"<Unknown index="{v_index}" dependencies=""/>"#);
+        assert!(unknown_lines(&xml, "Outputs").contains(&v_unknown.as_str()), "v has no direct feedthrough");
+        assert!(unknown_lines(&xml, "InitialUnknowns").contains(&v_unknown.as_str()), "v starts at zero");
+        for list in ["Outputs", "InitialUnknowns"] {
+            for line in unknown_lines(&xml, list) {
+                assert!(line.contains(" dependencies=\""), "{list}: {line} would mean 'depends on all'");
+            }
+        }
+        let a_y = index_where(|v| v.name == "a_y");
+        assert!(unknown_lines(&xml, "Outputs")
+            .contains(&format!(r#"<Unknown index="{a_y}" dependencies="1 2"/>"#).as_str()));
+    }
+
+    #[test]
+    fn split_tags_keeps_every_tag_and_rejects_text() {
+        assert_eq!(split_tags(r#"<a x="&lt;"><b/></a>"#), vec![r#"<a x="&lt;">"#, "<b/>", "</a>"]);
+        assert!(std::panic::catch_unwind(|| split_tags("<a>text</a>")).is_err());
+    }
+
+    #[test]
+    fn drop_empty_derivatives_removes_only_the_empty_element() {
+        let tags = vec![
+            "<ModelStructure>",
+            "<Outputs>",
+            "<Unknown index=\"1\"/>",
+            "</Outputs>",
+            "<Derivatives/>",
+            "</ModelStructure>",
+        ];
+        assert_eq!(drop_empty_derivatives(tags.clone()), [&tags[..4], &tags[5..]].concat());
+    }
+
+    #[test]
+    fn order_root_children_follows_the_xsd_sequence() {
+        let tags = vec![
+            "<root>",
+            "<LogCategories>",
+            "<Category/>",
+            "</LogCategories>",
+            "<UnitDefinitions/>",
+            "<CoSimulation/>",
+            "</root>",
+        ];
+        let expected = vec![
+            "<root>",
+            "<CoSimulation/>",
+            "<UnitDefinitions/>",
+            "<LogCategories>",
+            "<Category/>",
+            "</LogCategories>",
+            "</root>",
+        ];
+        assert_eq!(order_root_children(tags), expected);
+    }
+
+    #[test]
+    fn written_root_children_are_in_xsd_order() {
+        let xml = model_description_xml();
+        let root_children: Vec<&str> = xml
+            .lines()
+            .filter_map(|line| line.strip_prefix(INDENT))
+            .filter(|tag| tag.starts_with('<') && !tag.starts_with("</"))
+            .map(element_name)
+            .collect();
+        let expected: Vec<&str> = ROOT_CHILD_ORDER.into_iter().filter(|name| root_children.contains(name)).collect();
+        assert_eq!(root_children, expected);
+        assert_eq!(root_children.len(), 7, "{root_children:?}");
+    }
+
+    #[test]
+    fn mark_empty_dependencies_adds_the_attribute_only_where_missing() {
+        assert_eq!(mark_empty_dependencies(r#"<Unknown index="3"/>"#), r#"<Unknown index="3" dependencies=""/>"#);
+        for unchanged in [r#"<Unknown index="3" dependencies="1 2"/>"#, r#"<Real start="1"/>"#, "<Outputs>"] {
+            assert_eq!(mark_empty_dependencies(unchanged), unchanged);
+        }
+    }
+
+    #[test]
+    fn indent_puts_one_element_per_line() {
+        let tags: Vec<String> = ["<a>", "<b>", "<c/>", "</b>", "<d/>", "</a>"].map(String::from).into();
+        assert_eq!(indent(&tags), "<a>\n  <b>\n    <c/>\n  </b>\n  <d/>\n</a>\n");
+    }
+}
