@@ -266,21 +266,23 @@ impl Instance {
         Ok(outputs)
     }
 
-    /// Logs each out-of-range condition of SPEC §8 the first time it occurs.
+    /// Logs each out-of-range condition of SPEC §8 the first time it occurs. Messages are built
+    /// only when due, so a step allocates nothing.
     fn warn_once_about_range(&mut self) -> FmiResult {
         let now = self.current_outputs()?.diagnostics;
         let time = self.simulation.as_ref().map_or(0.0, Simulation::time);
-        let g = self.settings.params.g;
-        let checks = [
-            (now.lateral_acceleration_high && !self.warned.lateral_acceleration_high, format!("|a_y| exceeds 0.5*g = {} m/s2 at t = {time}: the linear tire model is out of its range", 0.5 * g)),
-            (now.attack_angle_high && !self.warned.attack_angle_high, format!("an axle attack angle exceeds 0.1 rad at t = {time}: the linear tire model is out of its range")),
-            (now.wheel_lifted && !self.warned.wheel_lifted, format!("a wheel lifts off (tire load <= 0) at t = {time}")),
-            (now.beyond_critical_speed && !self.warned.beyond_critical_speed, format!("u = {} m/s is at or beyond the critical speed: no steady state exists, yaw_gain_ss is 0", self.settings.inputs.u)),
-        ];
-        for (due, message) in checks {
-            if due {
-                self.log(Status::Warning, &message);
-            }
+        let (g, u) = (self.settings.params.g, self.settings.inputs.u);
+        if now.lateral_acceleration_high && !self.warned.lateral_acceleration_high {
+            self.log(Status::Warning, &format!("|a_y| exceeds 0.5*g = {} m/s2 at t = {time}: the linear tire model is out of its range", 0.5 * g));
+        }
+        if now.attack_angle_high && !self.warned.attack_angle_high {
+            self.log(Status::Warning, &format!("an axle attack angle exceeds 0.1 rad at t = {time}: the linear tire model is out of its range"));
+        }
+        if now.wheel_lifted && !self.warned.wheel_lifted {
+            self.log(Status::Warning, &format!("a wheel lifts off (tire load <= 0) at t = {time}"));
+        }
+        if now.beyond_critical_speed && !self.warned.beyond_critical_speed {
+            self.log(Status::Warning, &format!("u = {u} m/s is at or beyond the critical speed: no steady state exists, yaw_gain_ss is 0"));
         }
         self.warned.lateral_acceleration_high |= now.lateral_acceleration_high;
         self.warned.attack_angle_high |= now.attack_angle_high;
