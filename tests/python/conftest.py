@@ -171,6 +171,14 @@ def slave_factory(fmu_dir, model_description):
 # Reference implementation of SPEC sections 2-5 (independent of the FMU)
 # ======================================================================================
 
+def half_unit(printed):
+    """Half a unit in the last printed digit of a number written as a string."""
+    s = printed.lower().lstrip("-")
+    mant, _, exp = s.partition("e")
+    decimals = len(mant.split(".")[1]) if "." in mant else 0
+    return 0.5 * 10.0 ** (-decimals + (int(exp) if exp else 0))
+
+
 def params(**overrides):
     p = dict(S.DEFAULTS)
     for k in overrides:

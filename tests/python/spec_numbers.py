@@ -4,6 +4,8 @@ Nothing here is computed from the FMU. The section / table each block comes from
 named in its comment; if SPEC.md changes, this is the only file to update.
 """
 
+import math
+
 # --- units (SPEC section 1) -------------------------------------------------------
 MPH = 0.44704          # m/s per mph (exact)
 FT = 0.3048            # m per ft (exact)
@@ -15,7 +17,10 @@ G0 = 9.80665           # m/s^2, standard gravity
 KUS_SI_TO_S2_PER_FT = FT
 
 # --- parameter defaults (SPEC section 6, "Parameters and defaults") ----------------
-DEFAULTS = {
+# As printed in the SPEC table (rounded). SPEC section 1: the defaults are the report's
+# US values "converted exactly"; DEFAULTS below is that exact conversion and
+# test_reference_model.py checks that it rounds to these printed digits.
+DEFAULTS_PRINTED = {
     "m": 1360.77711,
     "m_s": 1224.699399,
     "x1": 1.0668,
@@ -42,6 +47,39 @@ DEFAULTS = {
     "maneuver_rate": 0.6283185307,
     "maneuver_start": 1.0,
     "maneuver_radius": 121.92,
+}
+
+LBF = LB * G0                      # N per lbf
+DEG = math.pi / 180.0              # rad per deg
+
+# The report's values (SPEC section 6, "report value" column), converted exactly.
+DEFAULTS = {
+    "m": 3000 * LB,                        # W = 3000 lbs
+    "m_s": 2700 * LB,                      # W_s = 2700 lbs
+    "x1": 3.5 * FT,
+    "x2": -4.5 * FT,
+    "h": -1.0 * FT,
+    "t": 6.0 * FT,
+    "c": 0.5 * FT,
+    "I_z": 40000 * LB * FT ** 2,           # lbs*ft^2
+    "I_x": 15000 * LB * FT ** 2,
+    "K_phi_f": 8000 * LBF * FT,            # lbs*ft/rad
+    "K_phi_r": 5000 * LBF * FT,
+    "D_phi_f": 1000 * LBF * FT,            # lbs*ft*s/rad
+    "D_phi_r": 500 * LBF * FT,
+    "C_f": 140 * LBF / DEG,                # lbs/deg per tire
+    "C_r": 140 * LBF / DEG,
+    "tire_a": 0.2 / DEG,                   # 0.2 per deg
+    "tire_b": 0.0000942 / LBF / DEG,       # 0.0000942 per lb per deg
+    "eps1": 0.0,
+    "eps2": -0.03,
+    "front_weight_fraction": 0.5,
+    "g": G0,
+    "steering_ratio": 1.0,
+    "maneuver_amplitude": 0.03535,         # 0.05 x 0.707
+    "maneuver_rate": 0.05 * 4 * math.pi,   # 0.05 x 4 pi rad/s
+    "maneuver_start": 1.0,
+    "maneuver_radius": 400 * FT,           # 400 ft
 }
 REAL_PARAMETERS = list(DEFAULTS)
 

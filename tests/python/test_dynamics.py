@@ -46,7 +46,8 @@ def test_maneuver1_steer_signal(default_runs):
     res = default_runs[1e-3]
     knots = maneuver1_knots(p, 10.0)
     expected = np.interp(res["time"], knots[:, 0], knots[:, 1])
-    np.testing.assert_allclose(res["delta_applied"], expected, rtol=0, atol=1e-12)
+    # atol: the rate (0.63 rad/s) times a rounding-level drift of the FMU's accumulated time
+    np.testing.assert_allclose(res["delta_applied"], expected, rtol=0, atol=1e-10)
     assert res["delta_applied"].max() == pytest.approx(p["maneuver_amplitude"], rel=1e-12)
     assert res["delta_applied"].min() == pytest.approx(-p["maneuver_amplitude"], rel=1e-12)
     np.testing.assert_allclose(res["delta_sw"], p["steering_ratio"] * res["delta_applied"],
@@ -130,3 +131,50 @@ def test_start_values_give_straight_running(vehicle):
     c1, _ = axle_stiffness(params())
     assert row["Fy1"] == pytest.approx(c1 * 0.01, rel=1e-12)
     assert row["alpha1"] == pytest.approx(0.01, rel=1e-12)
+
+
+def test_maneuver2_step_steer_signal(vehicle):
+    """SPEC section 5: 0 until T0, then ramps at maneuver_rate to +A and holds."""
+    p = params()
+    res = vehicle.simulate(start_values={"maneuver": 2}, stop_time=3.0, output_interval=1e-3)
+    T0, A, rate = p["maneuver_start"], p["maneuver_amplitude"], p["maneuver_rate"]
+    t = res["time"]
+    expected = np.clip((t - T0) * rate, 0.0, A)
+    # atol: the rate (0.63 rad/s) times a rounding-level drift of the FMU's accumulated time
+    np.testing.assert_allclose(res["delta_applied"], expected, rtol=0, atol=1e-10)
+
+
+@pytest.mark.parametrize("amplitude", [0.03535, -0.02])
+def test_maneuver4_sine_with_dwell_signal(vehicle, amplitude):
+    """SPEC section 5: one 0.7 Hz sine of amplitude A from T0, held at its second peak for
+    0.5 s, then the last quarter period back to 0; starts in the direction of sign(A)."""
+    res = vehicle.simulate(start_values={"maneuver": 4, "maneuver_amplitude": amplitude},
+                           stop_time=4.0, output_interval=1e-3)
+    T0, f, dwell = params()["maneuver_start"], 0.7, 0.5
+    t = res["time"]
+    w = 2 * np.pi * f
+    t_peak2 = T0 + 0.75 / f
+    expected = np.where(t < T0, 0.0,
+               np.where(t < t_peak2, amplitude * np.sin(w * (t - T0)),
+               np.where(t < t_peak2 + dwell, -amplitude,
+               np.where(t < T0 + dwell + 1 / f, amplitude * np.sin(w * (t - T0 - dwell)), 0.0))))
+    np.testing.assert_allclose(res["delta_applied"], expected, rtol=0, atol=1e-9)
+    assert np.sign(res["delta_applied"][np.argmax(np.abs(res["delta_applied"]) > 0)]) == np.sign(amplitude)
+
+
+def test_circle_follows_current_speed_and_gain_follows_u(slave_factory):
+    """SPEC section 8: maneuver 3 recomputes delta from the current u at every step, and
+    yaw_gain_ss is at the current u."""
+    from conftest import k_us, wheelbase, yaw_gain
+    p = params()
+    s = slave_factory()
+    s.init({"maneuver": 3, "u": 15.0})
+    R = p["maneuver_radius"]
+    for u, t0 in ((15.0, 0.0), (20.0, 0.5)):
+        if u != 15.0:
+            s.set({"u": u})
+        for k in range(50):
+            s.fmu.doStep(currentCommunicationPoint=t0 + k * 0.01, communicationStepSize=0.01)
+        d, g = s.get(["delta_applied", "yaw_gain_ss"])
+        assert d == pytest.approx((wheelbase(p) + k_us(p) * u * u) / R, rel=1e-9), u
+        assert g == pytest.approx(yaw_gain(p, u), rel=1e-9), u

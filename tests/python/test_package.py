@@ -8,7 +8,7 @@ import spec_numbers as S
 
 
 def test_fmpy_validate_finds_no_problems(fmu_path):
-    from fmpy import validate_fmu
+    from fmpy.validation import validate_fmu     # fmpy 0.3.32 has no fmpy.validate_fmu
     problems = validate_fmu(str(fmu_path))
     assert problems == []
 
@@ -51,6 +51,7 @@ def test_variables_and_start_values(model_description):
     for name, default in S.DEFAULTS.items():
         v = vs[name]
         assert (v.type, v.causality, v.variability) == ("Real", "parameter", "tunable"), name
+        # SPEC section 1: the report's values converted exactly (spec_numbers.DEFAULTS)
         assert float(v.start) == pytest.approx(default, rel=1e-12, abs=0), name
     for name, start in S.INPUTS.items():
         v = vs[name]

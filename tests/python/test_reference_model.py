@@ -11,23 +11,22 @@ import pytest
 from scipy.linalg import expm
 
 import spec_numbers as S
-from conftest import (params, k_us, k_us_short, yaw_gain, u_char_crit, state_space,
+from conftest import (half_unit, params, k_us, k_us_short, yaw_gain, u_char_crit, state_space,
                       eigenvalues, max_eig_real, equilibrium, maneuver1_knots,
                       reference_response, wheelbase, tire_k)
-
-
-def half_unit(printed):
-    """Half a unit in the last printed digit of a number written as a string."""
-    s = printed.lower().lstrip("-")
-    mant, _, exp = s.partition("e")
-    decimals = len(mant.split(".")[1]) if "." in mant else 0
-    return 0.5 * 10.0 ** (-decimals + (int(exp) if exp else 0))
 
 
 def test_half_unit_helper():
     assert half_unit("5.4598") == pytest.approx(5e-5)
     assert half_unit("7.2652e-4") == pytest.approx(5e-9)
     assert half_unit("71.55") == pytest.approx(5e-3)
+
+
+@pytest.mark.parametrize("name", S.REAL_PARAMETERS)
+def test_exact_defaults_round_to_the_printed_table(name):
+    printed = S.DEFAULTS_PRINTED[name]
+    assert abs(S.DEFAULTS[name] - printed) <= half_unit(repr(printed)) * (1 + 1e-9), \
+        (name, S.DEFAULTS[name], printed)
 
 
 def beta_r_form(p, u):
