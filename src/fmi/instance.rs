@@ -170,6 +170,14 @@ impl Instance {
         }
     }
 
+    /// Logs a warning whose text is built only if warnings are enabled: nothing is allocated
+    /// in a step when the importer does not listen.
+    fn warn(&self, message: impl FnOnce() -> String) {
+        if self.log_filter.enabled(LogCategory::StatusWarning) {
+            self.logger.log(Status::Warning, LogCategory::StatusWarning, &message());
+        }
+    }
+
     /// Records a failed call: logs the message, moves the state machine (Discard → StepFailed,
     /// Error → Error, Fatal → Fatal) and returns the status to hand back.
     pub fn fail(&mut self, function: &str, error: FmiError) -> Status {
@@ -266,23 +274,22 @@ impl Instance {
         Ok(outputs)
     }
 
-    /// Logs each out-of-range condition of SPEC §8 the first time it occurs. Messages are built
-    /// only when due, so a step allocates nothing.
+    /// Logs each out-of-range condition of SPEC §8 the first time it occurs.
     fn warn_once_about_range(&mut self) -> FmiResult {
         let now = self.current_outputs()?.diagnostics;
         let time = self.simulation.as_ref().map_or(0.0, Simulation::time);
         let (g, u) = (self.settings.params.g, self.settings.inputs.u);
         if now.lateral_acceleration_high && !self.warned.lateral_acceleration_high {
-            self.log(Status::Warning, &format!("|a_y| exceeds 0.5*g = {} m/s2 at t = {time}: the linear tire model is out of its range", 0.5 * g));
+            self.warn(|| format!("|a_y| exceeds 0.5*g = {} m/s2 at t = {time}: the linear tire model is out of its range", 0.5 * g));
         }
         if now.attack_angle_high && !self.warned.attack_angle_high {
-            self.log(Status::Warning, &format!("an axle attack angle exceeds 0.1 rad at t = {time}: the linear tire model is out of its range"));
+            self.warn(|| format!("an axle attack angle exceeds 0.1 rad at t = {time}: the linear tire model is out of its range"));
         }
         if now.wheel_lifted && !self.warned.wheel_lifted {
-            self.log(Status::Warning, &format!("a wheel lifts off (tire load <= 0) at t = {time}"));
+            self.warn(|| format!("a wheel lifts off (tire load <= 0) at t = {time}"));
         }
         if now.beyond_critical_speed && !self.warned.beyond_critical_speed {
-            self.log(Status::Warning, &format!("u = {u} m/s is at or beyond the critical speed: no steady state exists, yaw_gain_ss is 0"));
+            self.warn(|| format!("u = {u} m/s is at or beyond the critical speed: no steady state exists, yaw_gain_ss is 0"));
         }
         self.warned.lateral_acceleration_high |= now.lateral_acceleration_high;
         self.warned.attack_angle_high |= now.attack_angle_high;

@@ -1,0 +1,94 @@
+//! fmi2DoStep, fmi2GetReal and fmi2SetReal allocate nothing (core issue §1: no heap allocation
+//! in the per-step path), counted by a global allocator around the calls.
+
+use std::alloc::{GlobalAlloc, Layout, System};
+use std::ffi::CString;
+use std::sync::atomic::{AtomicUsize, Ordering};
+
+use fmi_sys::fmi2::*;
+use vehicle::fmi::ffi::*;
+use vehicle::fmi::guid::GUID;
+use vehicle::fmi::variables::by_name;
+
+struct Counting;
+
+static ALLOCATIONS: AtomicUsize = AtomicUsize::new(0);
+
+unsafe impl GlobalAlloc for Counting {
+    unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
+        ALLOCATIONS.fetch_add(1, Ordering::SeqCst);
+        unsafe { System.alloc(layout) }
+    }
+    unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
+        unsafe { System.dealloc(ptr, layout) }
+    }
+}
+
+#[global_allocator]
+static GLOBAL: Counting = Counting;
+
+fn vr(name: &str) -> u32 {
+    by_name(name).unwrap().value_reference
+}
+
+/// Allocations made by `body`.
+fn allocations(body: impl FnOnce()) -> usize {
+    let before = ALLOCATIONS.load(Ordering::SeqCst);
+    body();
+    ALLOCATIONS.load(Ordering::SeqCst) - before
+}
+
+fn run(setup: &[(&str, i32)]) {
+    let callbacks = fmi2CallbackFunctions {
+        logger: Some(fmi_sys::fmi2::logger::callback_logger_handler),
+        allocateMemory: None,
+        freeMemory: None,
+        stepFinished: None,
+        componentEnvironment: std::ptr::null_mut(),
+    };
+    let guid = CString::new(GUID).unwrap();
+    let c = fmi2Instantiate(c"alloc".as_ptr(), fmi2Type_fmi2CoSimulation, guid.as_ptr(), std::ptr::null(), &callbacks, 0, 0);
+    assert!(!c.is_null());
+    for (name, value) in setup {
+        let value = *value;
+        let status = if *name == "load_dependent_tires" {
+            fmi2SetBoolean(c, &vr(name), 1, &value)
+        } else {
+            fmi2SetInteger(c, &vr(name), 1, &value)
+        };
+        assert_eq!(status, fmi2Status_fmi2OK);
+    }
+    assert_eq!(fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0), fmi2Status_fmi2OK);
+    assert_eq!(fmi2EnterInitializationMode(c), fmi2Status_fmi2OK);
+    assert_eq!(fmi2ExitInitializationMode(c), fmi2Status_fmi2OK);
+    let (r, u, k_phi_f) = (vr("r"), vr("u"), vr("K_phi_f"));
+    let h = 1e-3;
+    let mut value = 0.0;
+    let counted = allocations(|| {
+        for k in 0..3000 {
+            let t = k as f64 * h;
+            // Inputs and a tunable parameter change between steps, as a master may do.
+            if k % 100 == 0 {
+                let speed = 20.0 + 0.01 * k as f64;
+                assert_eq!(fmi2SetReal(c, &u, 1, &speed), fmi2Status_fmi2OK);
+                let stiffness = 10_000.0 + k as f64;
+                assert_eq!(fmi2SetReal(c, &k_phi_f, 1, &stiffness), fmi2Status_fmi2OK);
+            }
+            assert_eq!(fmi2DoStep(c, t, h, 1), fmi2Status_fmi2OK);
+            assert_eq!(fmi2GetReal(c, &r, 1, &mut value), fmi2Status_fmi2OK);
+        }
+    });
+    assert!(value.is_finite() && value != 0.0);
+    fmi2FreeInstance(c);
+    assert_eq!(counted, 0, "allocations in 3000 steps with setup {setup:?}");
+}
+
+#[test]
+fn stepping_reading_and_setting_allocate_nothing() {
+    // One test function: the counter is process-wide, so no other test may run beside it.
+    run(&[]);
+    run(&[("maneuver", 4)]);
+    run(&[("maneuver", 3)]);
+    run(&[("load_dependent_tires", 1)]);
+    run(&[("load_dependent_tires", 1), ("load_transfer", 2)]);
+}
