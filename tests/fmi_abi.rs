@@ -5,6 +5,8 @@
 use std::ffi::{c_void, CStr, CString};
 use std::sync::{Mutex, OnceLock};
 
+mod support;
+
 use fmi_sys::fmi2::*;
 use vehicle::fmi::ffi::*;
 use vehicle::fmi::guid::GUID;
@@ -42,13 +44,7 @@ fn messages(instance: &str) -> Vec<String> {
 
 fn callbacks() -> fmi2CallbackFunctions {
     install_recorder();
-    fmi2CallbackFunctions {
-        logger: Some(fmi_sys::fmi2::logger::callback_logger_handler),
-        allocateMemory: None,
-        freeMemory: None,
-        stepFinished: None,
-        componentEnvironment: std::ptr::null_mut(),
-    }
+    support::logging_callbacks()
 }
 
 /// An FMU instance, freed on drop.

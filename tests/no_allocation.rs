@@ -5,6 +5,8 @@ use std::alloc::{GlobalAlloc, Layout, System};
 use std::ffi::CString;
 use std::sync::atomic::{AtomicUsize, Ordering};
 
+mod support;
+
 use fmi_sys::fmi2::*;
 use vehicle::fmi::ffi::*;
 use vehicle::fmi::guid::GUID;
@@ -39,13 +41,7 @@ fn allocations(body: impl FnOnce()) -> usize {
 }
 
 fn run(setup: &[(&str, i32)]) {
-    let callbacks = fmi2CallbackFunctions {
-        logger: Some(fmi_sys::fmi2::logger::callback_logger_handler),
-        allocateMemory: None,
-        freeMemory: None,
-        stepFinished: None,
-        componentEnvironment: std::ptr::null_mut(),
-    };
+    let callbacks = support::logging_callbacks();
     let guid = CString::new(GUID).unwrap();
     let c = fmi2Instantiate(c"alloc".as_ptr(), fmi2Type_fmi2CoSimulation, guid.as_ptr(), std::ptr::null(), &callbacks, 0, 0);
     assert!(!c.is_null());

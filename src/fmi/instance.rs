@@ -468,20 +468,21 @@ impl Instance {
         if !(step_size.is_finite() && step_size > 0.0) {
             return Err(FmiError::error(format!("communicationStepSize = {step_size}: must be finite and > 0")));
         }
-        let time = self.simulation()?.time();
+        let (inputs, stop_time) = (self.settings.inputs, self.settings.experiment.stop_time);
+        let simulation = self.simulation()?;
+        let time = simulation.time();
         if !current_point.is_finite() || (current_point - time).abs() > time_tolerance(time) {
             return Err(FmiError::error(format!(
                 "currentCommunicationPoint = {current_point} is not where the last step ended (t = {time})"
             )));
         }
         let step_end = current_point + step_size;
-        if let Some(stop) = self.settings.experiment.stop_time {
+        if let Some(stop) = stop_time {
             if step_end > stop + time_tolerance(stop) {
                 return Err(FmiError::error(format!("the step would end at t = {step_end}, beyond stopTime = {stop}")));
             }
         }
-        let inputs = self.settings.inputs;
-        let stepped = self.simulation()?.step(step_end, inputs);
+        let stepped = simulation.step(step_end, inputs);
         self.outputs = None;
         match stepped {
             Ok(()) => self.warn_once_about_range(),

@@ -80,7 +80,7 @@ impl LogFilter {
     /// failing call always says why (as the FMU SDK does for errors).
     pub fn new(logging_on: bool) -> Self {
         if logging_on {
-            Self(LogCategory::All.bit() | LogCategory::ALL.iter().fold(0, |bits, c| bits | c.bit()))
+            Self(LogCategory::ALL.iter().fold(0, |bits, c| bits | c.bit()))
         } else {
             Self(LogCategory::StatusDiscard.bit() | LogCategory::StatusError.bit() | LogCategory::StatusFatal.bit())
         }

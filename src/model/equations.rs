@@ -47,7 +47,7 @@ pub struct AxleForces {
 }
 
 /// A validated parameter set with the quantities the equations need precomputed.
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Vehicle {
     params: Parameters,
     /// M⁻¹ of the 3-DoF mass matrix (SPEC §2); unused in 2-DoF.
@@ -73,7 +73,7 @@ impl Vehicle {
         let mass_inverse = mass.try_inverse().unwrap_or_else(Matrix3::identity);
         let static_stiffness = tires::axle_stiffness(p, &tires::static_loads(p));
         Ok(Self {
-            params: p.clone(),
+            params: *p,
             mass_inverse,
             k_phi: p.net_roll_stiffness(),
             d_phi: p.net_roll_damping(),
@@ -114,8 +114,13 @@ impl Vehicle {
 
     /// Time derivative of the full state (SPEC §2), with the tire stiffness at the current loads.
     pub fn derivative(&self, z: &State, delta: f64, u: f64) -> State {
+        self.derivative_and_forces(z, delta, u).0
+    }
+
+    /// The derivative together with the axle forces behind it (the outputs need both).
+    pub fn derivative_and_forces(&self, z: &State, delta: f64, u: f64) -> (State, AxleForces) {
         let forces = self.axle_forces(z, delta, u);
-        self.derivative_with(z, u, &forces)
+        (self.derivative_with(z, u, &forces), forces)
     }
 
     /// Time derivative of the full state with the tire stiffness held at its static value: the
@@ -160,7 +165,7 @@ mod tests {
     fn lateral_acceleration_row_matches_the_force_balance() {
         // m·v̇ − m_s·h·ṗ = Fy1 + Fy2 − m·u·r (SPEC §2 first row of M and A).
         let vehicle = Vehicle::new(&Parameters::default()).unwrap();
-        let p = vehicle.params().clone();
+        let p = *vehicle.params();
         let mut z = State::zeros();
         z[V] = 0.3;
         z[R] = 0.1;

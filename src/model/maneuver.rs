@@ -34,13 +34,11 @@ pub enum Shape {
     },
 }
 
-/// One piece of a maneuver, valid on [start, end).
+/// One piece of a maneuver, valid from its start to the next segment's start (a kink).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Segment {
     /// First time of the segment.
     pub start: f64,
-    /// First time after the segment (the next kink); +∞ for the last.
-    pub end: f64,
     /// The steer angle on the segment.
     pub shape: Shape,
 }
@@ -69,7 +67,7 @@ impl SteerPolynomial {
 impl Segment {
     /// The zero steer before a maneuver starts.
     pub const ZERO: Segment =
-        Segment { start: f64::NEG_INFINITY, end: f64::INFINITY, shape: Shape::Affine { value: 0.0, slope: 0.0 } };
+        Segment { start: f64::NEG_INFINITY, shape: Shape::Affine { value: 0.0, slope: 0.0 } };
 
     /// The segment's steer at time t, split into its affine and sine parts. The shape extends
     /// analytically beyond [start, end), so an integrator step that starts a rounding error
@@ -103,10 +101,7 @@ impl ManeuverSignal {
     }
 
     fn push(&mut self, start: f64, shape: Shape) {
-        if self.len > 0 {
-            self.segments[self.len - 1].end = start;
-        }
-        self.segments[self.len] = Segment { start, end: f64::INFINITY, shape };
+        self.segments[self.len] = Segment { start, shape };
         self.len += 1;
     }
 

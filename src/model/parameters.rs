@@ -52,7 +52,7 @@ impl LoadTransfer {
 }
 
 /// Every parameter of the model, SI units (SPEC §6).
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Parameters {
     /// 3-DoF (with sprung-mass roll) when true, 2-DoF yaw-plane model when false.
     pub roll_dof: bool,

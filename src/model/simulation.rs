@@ -150,7 +150,8 @@ impl Simulation {
         let substep = (end - start) / count;
         let count = count as usize;
         if self.vehicle.is_linear() {
-            let discretization = self.discretization(substep, u);
+            let slot = self.discretization_slot(substep, u);
+            let discretization = self.discretizations[slot].as_ref().expect("filled by discretization_slot");
             for k in 0..count {
                 let t = start + substep * k as f64;
                 let mut steer: SteerPolynomial = segment.polynomial_at(t);
@@ -166,15 +167,16 @@ impl Simulation {
         }
     }
 
-    /// The exact discretization for a step length and speed, from the two-entry cache.
-    fn discretization(&mut self, step: f64, u: f64) -> Discretization {
-        if let Some(found) = self.discretizations.iter().flatten().find(|d| d.serves(step, u)) {
-            return *found;
+    /// The cache slot holding the exact discretization for a step length and speed, computed
+    /// into the two-entry cache when missing.
+    fn discretization_slot(&mut self, step: f64, u: f64) -> usize {
+        if let Some(slot) = self.discretizations.iter().position(|d| d.is_some_and(|d| d.serves(step, u))) {
+            return slot;
         }
         let fresh = Discretization::new(&analysis::linear_system(&self.vehicle, u), step, u);
         // The most recent entry moves to slot 1, so slot 0 keeps the regular step.
         self.discretizations = [self.discretizations[1], Some(fresh)];
-        fresh
+        1
     }
 
     fn speed_dependent(&mut self, u: f64) -> SpeedDependent {
@@ -197,8 +199,7 @@ impl Simulation {
         let u = inputs.u;
         let delta = self.steer_at(self.time, inputs);
         let z = self.state;
-        let forces = self.vehicle.axle_forces(&z, delta, u);
-        let dz = self.vehicle.derivative(&z, delta, u);
+        let (dz, forces) = self.vehicle.derivative_and_forces(&z, delta, u);
         let speed = self.speed_dependent(u);
         let p = self.vehicle.params();
         let a_y = dz[V] + u * z[R];

@@ -164,7 +164,7 @@ fn load_dependent_tires_at_static_loads() {
     ];
     for (fraction, k_tire, speed_tire, k_report, speed_report) in cases {
         let per_tire = Parameters { load_dependent_tires: true, front_weight_fraction: fraction, ..two_dof() };
-        let report = Parameters { tire_a: 2.0 * per_tire.tire_a, tire_b: 4.0 * per_tire.tire_b, ..per_tire.clone() };
+        let report = Parameters { tire_a: 2.0 * per_tire.tire_a, tire_b: 4.0 * per_tire.tire_b, ..per_tire };
         for (params, k, speed) in [(per_tire, k_tire, speed_tire), (report, k_report, speed_report)] {
             let h = Handling::new(&vehicle(&params));
             let what = format!("front {fraction}, tire_a {}", params.tire_a);
@@ -219,7 +219,7 @@ fn simulated_yaw_rate_settles_on_the_steady_state_gain() {
     for params in [Parameters::default(), two_dof(), Parameters { eps1: 0.04, eps2: 0.04, ..Parameters::default() }] {
         let u = 60.0 * MPH;
         let delta = 0.01;
-        let mut sim = run(&Parameters { maneuver: ManeuverKind::None, ..params.clone() }, Inputs { delta, u }, 0.05, 30.0);
+        let mut sim = run(&Parameters { maneuver: ManeuverKind::None, ..params }, Inputs { delta, u }, 0.05, 30.0);
         let out = sim.outputs(Inputs { delta, u });
         assert_rel(out.r / delta, out.yaw_gain_ss, 1e-6, &format!("roll {} eps2 {}", params.roll_dof, params.eps2));
         assert_rel(out.a_y, u * out.r, 1e-6, "a_y = u·r at steady state");

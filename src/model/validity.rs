@@ -101,9 +101,7 @@ impl Parameters {
         }
         if self.load_dependent_tires {
             let loads = tires::static_loads(self);
-            let lowest = loads.front_per_tire().min(loads.rear_per_tire());
-            let highest = loads.front_per_tire().max(loads.rear_per_tire());
-            for load in [lowest, highest] {
+            for load in [loads.front_per_tire(), loads.rear_per_tire()] {
                 let k = tires::raw_cornering_stiffness(self.tire_a, self.tire_b, load);
                 if !(k > 0.0) {
                     return violation(
