@@ -100,6 +100,23 @@ impl Simulation {
         &self.state
     }
 
+    /// Moves the simulation to a time and state set from outside (Model Exchange: the importer's
+    /// integrator owns them; FMU state: a restore).
+    pub fn set_time_and_state(&mut self, time: f64, state: State) {
+        self.time = time;
+        self.state = state;
+    }
+
+    /// The time derivative of the state at the current time, for the given inputs.
+    pub fn derivative(&self, inputs: Inputs) -> State {
+        self.vehicle.derivative(&self.state, self.steer_at(self.time, inputs), inputs.u)
+    }
+
+    /// The first kink of the maneuver strictly after t: a time event for an importer's integrator.
+    pub fn next_kink_after(&self, t: f64) -> Option<f64> {
+        self.signal.next_kink_after(t)
+    }
+
     /// The steer that is constant over the step: `delta` plus the circle's steer for maneuver 3,
     /// recomputed from the current u (SPEC §5, §8).
     fn constant_steer(&self, inputs: Inputs) -> f64 {
