@@ -72,6 +72,11 @@ impl Discretization {
         }
     }
 
+    /// The step length and speed it was computed for: recomputing from them gives the same bits.
+    pub fn key(&self) -> (f64, f64) {
+        (self.step, self.speed)
+    }
+
     /// Whether this discretization serves a step of length `step` at speed `speed`. The step may
     /// differ in its last bits (importers' step sizes jitter); 1e-10 relative keeps the error
     /// far below the accuracy target over any run.

@@ -107,6 +107,20 @@ impl Simulation {
         self.state = state;
     }
 
+    /// The (step, speed) keys of the cached discretizations: with `restore_discretizations` a
+    /// restored simulation steps on bit-identically (a jittered step reuses the cached one).
+    pub fn discretization_keys(&self) -> [Option<(f64, f64)>; 2] {
+        self.discretizations.map(|d| d.map(|d| d.key()))
+    }
+
+    /// Recomputes the cache from `discretization_keys` of another simulation with the same parameters.
+    pub fn restore_discretizations(&mut self, keys: [Option<(f64, f64)>; 2]) {
+        let vehicle = &self.vehicle;
+        self.discretizations = keys.map(|key| {
+            key.map(|(step, u)| Discretization::new(&analysis::linear_system(vehicle, u), step, u))
+        });
+    }
+
     /// The time derivative of the state at the current time, for the given inputs.
     pub fn derivative(&self, inputs: Inputs) -> State {
         self.vehicle.derivative(&self.state, self.steer_at(self.time, inputs), inputs.u)
