@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="vehicle" guid="{84d8049e-fa99-5f1f-aa8c-e19d5b5142c8}" description="FMI 2.0 co-simulation FMU of the ME-565 Simulation 4 vehicle model (2-DoF / 3-DoF, roll, load-dependent tires)" author="vehicle.fmu developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="vehicle-codegen" variableNamingConvention="flat">
+<fmiModelDescription fmiVersion="2.0" modelName="vehicle" guid="{dc0ec836-c345-5947-b118-d0f00957e23b}" description="FMI 2.0 co-simulation FMU of the ME-565 Simulation 4 vehicle model (2-DoF / 3-DoF, roll, load-dependent tires)" author="vehicle.fmu developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="vehicle-codegen" variableNamingConvention="flat">
   <CoSimulation modelIdentifier="vehicle" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="false" canSerializeFMUstate="false" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -47,6 +47,10 @@
     <Unit name="rad/s">
       <BaseUnit s="-1" rad="1"/>
       <DisplayUnit name="deg/s" factor="57.29577951308232"/>
+    </Unit>
+    <Unit name="rad/s2">
+      <BaseUnit s="-2" rad="1"/>
+      <DisplayUnit name="deg/s2" factor="57.29577951308232"/>
     </Unit>
     <Unit name="s">
       <BaseUnit s="1"/>
@@ -101,6 +105,9 @@
     </SimpleType>
     <SimpleType name="AngularVelocity">
       <Real quantity="AngularVelocity" unit="rad/s" displayUnit="deg/s"/>
+    </SimpleType>
+    <SimpleType name="AngularAcceleration">
+      <Real quantity="AngularAcceleration" unit="rad/s2" displayUnit="deg/s2"/>
     </SimpleType>
     <SimpleType name="Time">
       <Real quantity="Time" unit="s"/>
@@ -299,6 +306,27 @@
     <ScalarVariable name="max_eig_real" valueReference="54" description="Largest real part of the linear model&apos;s eigenvalues at the current u (&lt; 0: stable)" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Rate"/>
     </ScalarVariable>
+    <ScalarVariable name="der(v)" valueReference="55" description="Time derivative of v (Model Exchange)" causality="local" variability="continuous" initial="calculated">
+      <Real declaredType="Acceleration"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(r)" valueReference="56" description="Time derivative of r (Model Exchange)" causality="local" variability="continuous" initial="calculated">
+      <Real declaredType="AngularAcceleration"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(p)" valueReference="57" description="Time derivative of p (Model Exchange)" causality="local" variability="continuous" initial="calculated">
+      <Real declaredType="AngularAcceleration"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(phi)" valueReference="58" description="Time derivative of phi (Model Exchange)" causality="local" variability="continuous" initial="calculated">
+      <Real declaredType="AngularVelocity"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(psi)" valueReference="59" description="Time derivative of psi (Model Exchange)" causality="local" variability="continuous" initial="calculated">
+      <Real declaredType="AngularVelocity"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(x)" valueReference="60" description="Time derivative of x (Model Exchange)" causality="local" variability="continuous" initial="calculated">
+      <Real declaredType="Velocity"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(y)" valueReference="61" description="Time derivative of y (Model Exchange)" causality="local" variability="continuous" initial="calculated">
+      <Real declaredType="Velocity"/>
+    </ScalarVariable>
     <ScalarVariable name="load_transfer" valueReference="0" description="Lateral load transfer: 1 elastic (each axle over the track), 2 the report&apos;s part 3 code" causality="parameter" variability="fixed" initial="exact">
       <Integer declaredType="LoadTransferMode" start="1"/>
     </ScalarVariable>
@@ -342,33 +370,33 @@
       <Unknown index="55" dependencies="2"/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="29" dependencies="3 4 5 6 7 12 13 16 17 18 19 20 21 22 23 58 59"/>
-      <Unknown index="30" dependencies="4 7 12 13 23 58"/>
-      <Unknown index="31" dependencies="3 4 5 6 7 12 13 16 17 18 19 20 21 22 23 58 59"/>
-      <Unknown index="32" dependencies="3 4 5 6 7 12 13 16 17 18 19 20 21 22 23 58 59"/>
+      <Unknown index="29" dependencies="3 4 5 6 7 12 13 16 17 18 19 20 21 22 23 65 66"/>
+      <Unknown index="30" dependencies="4 7 12 13 23 65"/>
+      <Unknown index="31" dependencies="3 4 5 6 7 12 13 16 17 18 19 20 21 22 23 65 66"/>
+      <Unknown index="32" dependencies="3 4 5 6 7 12 13 16 17 18 19 20 21 22 23 65 66"/>
       <Unknown index="33" dependencies=""/>
       <Unknown index="34" dependencies=""/>
       <Unknown index="35" dependencies=""/>
       <Unknown index="36" dependencies=""/>
       <Unknown index="37" dependencies=""/>
-      <Unknown index="38" dependencies="1 2 3 4 5 6 7 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 25 26 27 28 57 58 59"/>
+      <Unknown index="38" dependencies="1 2 3 4 5 6 7 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 25 26 27 28 64 65 66"/>
       <Unknown index="39" dependencies=""/>
       <Unknown index="40" dependencies=""/>
       <Unknown index="41" dependencies=""/>
-      <Unknown index="42" dependencies="1 2 3 4 5 6 7 12 13 16 17 18 19 20 21 22 23 25 26 27 28 57 58 59"/>
-      <Unknown index="43" dependencies="1 2 3 4 5 6 7 12 13 16 17 18 19 20 21 22 23 24 25 26 27 28 57 58 59"/>
-      <Unknown index="44" dependencies="1 2 3 4 5 6 7 12 13 16 17 18 19 20 21 22 23 25 26 27 28 57 58 59"/>
+      <Unknown index="42" dependencies="1 2 3 4 5 6 7 12 13 16 17 18 19 20 21 22 23 25 26 27 28 64 65 66"/>
+      <Unknown index="43" dependencies="1 2 3 4 5 6 7 12 13 16 17 18 19 20 21 22 23 24 25 26 27 28 64 65 66"/>
+      <Unknown index="44" dependencies="1 2 3 4 5 6 7 12 13 16 17 18 19 20 21 22 23 25 26 27 28 64 65 66"/>
       <Unknown index="45" dependencies=""/>
       <Unknown index="46" dependencies="3 22 23"/>
       <Unknown index="47" dependencies="3 22 23"/>
       <Unknown index="48" dependencies="3 22 23"/>
       <Unknown index="49" dependencies="3 22 23"/>
-      <Unknown index="50" dependencies="3 16 17 18 19 22 23 59"/>
-      <Unknown index="51" dependencies="3 16 17 18 19 22 23 59"/>
-      <Unknown index="52" dependencies="1 2 3 4 5 6 7 12 13 16 17 18 19 20 21 22 23 25 26 27 28 57 58 59"/>
+      <Unknown index="50" dependencies="3 16 17 18 19 22 23 66"/>
+      <Unknown index="51" dependencies="3 16 17 18 19 22 23 66"/>
+      <Unknown index="52" dependencies="1 2 3 4 5 6 7 12 13 16 17 18 19 20 21 22 23 25 26 27 28 64 65 66"/>
       <Unknown index="53" dependencies=""/>
-      <Unknown index="54" dependencies="2 3 4 5 6 7 12 13 16 17 18 19 20 21 22 23 58 59"/>
-      <Unknown index="55" dependencies="2 3 4 5 6 7 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 58 59"/>
+      <Unknown index="54" dependencies="2 3 4 5 6 7 12 13 16 17 18 19 20 21 22 23 65 66"/>
+      <Unknown index="55" dependencies="2 3 4 5 6 7 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 65 66"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -210,7 +210,9 @@ fn scalar_variable(variable: &Variable) -> ScalarVariable {
     let initial = match variable.binding.causality() {
         variables::Causality::Input => None,
         variables::Causality::Parameter => Some(Initial::Exact),
-        variables::Causality::CalculatedParameter | variables::Causality::Output => Some(Initial::Calculated),
+        variables::Causality::CalculatedParameter | variables::Causality::Output | variables::Causality::Local => {
+            Some(Initial::Calculated)
+        }
     };
     ScalarVariable {
         name: variable.name.into(),
@@ -230,6 +232,7 @@ pub(super) fn causality(binding: Binding) -> Causality {
         variables::Causality::Parameter => Causality::Parameter,
         variables::Causality::CalculatedParameter => Causality::CalculatedParameter,
         variables::Causality::Output => Causality::Output,
+        variables::Causality::Local => Causality::Local,
     }
 }
 

@@ -328,6 +328,10 @@ impl Instance {
                 }
             }
             Binding::Output(which) => output_value(&self.current_outputs()?, which),
+            Binding::Derivative(state) => {
+                let inputs = self.settings.inputs;
+                self.simulation()?.derivative(inputs)[state_index(state)]
+            }
             Binding::Structural(_) => unreachable!("structural parameters are Integer or Boolean"),
         })
     }
@@ -353,7 +357,7 @@ impl Instance {
                     self.settings.params.set_real(p, value);
                     self.parameters_changed = true;
                 }
-                Binding::Calculated(_) | Binding::Output(_) | Binding::Structural(_) => {
+                Binding::Calculated(_) | Binding::Output(_) | Binding::Structural(_) | Binding::Derivative(_) => {
                     return Err(not_settable(variable));
                 }
             }
@@ -529,6 +533,11 @@ fn not_settable(variable: &Variable) -> FmiError {
         variable.name,
         variable.binding.causality()
     ))
+}
+
+/// The position of a continuous state in the model's state vector (and in `STATES`).
+fn state_index(state: Output) -> usize {
+    variables::STATES.iter().position(|s| *s == state).expect("a derivative is bound to a state")
 }
 
 /// The model output bound to an interface output.

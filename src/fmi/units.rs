@@ -27,6 +27,8 @@ pub enum Unit {
     Radian,
     /// rad/s
     RadianPerSecond,
+    /// rad/s2
+    RadianPerSecondSquared,
     /// s
     Second,
     /// 1/s
@@ -71,7 +73,7 @@ const fn base(kg: i32, m: i32, s: i32, rad: i32) -> BaseUnit {
 
 impl Unit {
     /// Every unit, in the order the model description declares them.
-    pub const ALL: [Unit; 16] = [
+    pub const ALL: [Unit; 17] = [
         Self::Metre,
         Self::MetrePerSecond,
         Self::MetrePerSecondSquared,
@@ -83,6 +85,7 @@ impl Unit {
         Self::NewtonMetreSecondPerRadian,
         Self::Radian,
         Self::RadianPerSecond,
+        Self::RadianPerSecondSquared,
         Self::Second,
         Self::PerSecond,
         Self::RadianSecondSquaredPerMetre,
@@ -104,6 +107,7 @@ impl Unit {
             Self::NewtonMetreSecondPerRadian => "N.m.s/rad",
             Self::Radian => "rad",
             Self::RadianPerSecond => "rad/s",
+            Self::RadianPerSecondSquared => "rad/s2",
             Self::Second => "s",
             Self::PerSecond => "1/s",
             Self::RadianSecondSquaredPerMetre => "rad.s2/m",
@@ -126,6 +130,7 @@ impl Unit {
             Self::NewtonMetreSecondPerRadian => "RollDamping",
             Self::Radian => "Angle",
             Self::RadianPerSecond => "AngularVelocity",
+            Self::RadianPerSecondSquared => "AngularAcceleration",
             Self::Second => "Time",
             Self::PerSecond => "Rate",
             Self::RadianSecondSquaredPerMetre => "Gradient",
@@ -148,6 +153,7 @@ impl Unit {
             Self::NewtonMetreSecondPerRadian => base(1, 2, -1, -1),
             Self::Radian => base(0, 0, 0, 1),
             Self::RadianPerSecond => base(0, 0, -1, 1),
+            Self::RadianPerSecondSquared => base(0, 0, -2, 1),
             Self::Second => base(0, 0, 1, 0),
             Self::PerSecond => base(0, 0, -1, 0),
             Self::RadianSecondSquaredPerMetre => base(0, -1, 2, 1),
@@ -171,6 +177,7 @@ impl Unit {
             Self::NewtonMetreSecondPerRadian => const { &[display("lbf.ft.s/rad", 1.0 / (LBF * FT))] },
             Self::Radian => const { &[display("deg", RAD_TO_DEG)] },
             Self::RadianPerSecond => const { &[display("deg/s", RAD_TO_DEG)] },
+            Self::RadianPerSecondSquared => const { &[display("deg/s2", RAD_TO_DEG)] },
             Self::Second | Self::PerSecond => &[],
             // K_us·g·180/π (SPEC §4); the report's s²/ft is K_us·0.3048.
             Self::RadianSecondSquaredPerMetre => const { &[display("deg/g", G0 * RAD_TO_DEG), display("s2/ft", FT)] },

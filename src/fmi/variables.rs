@@ -84,7 +84,13 @@ pub enum Binding {
     Calculated(Calculated),
     /// An output.
     Output(Output),
+    /// The time derivative of a continuous state (one of `STATES`), for Model Exchange.
+    Derivative(Output),
 }
+
+/// The continuous states of Model Exchange, in the order of fmi2GetContinuousStates (SPEC §2:
+/// v, r, p, φ, ψ, X, Y; in 2-DoF p and φ stay zero with zero derivatives).
+pub const STATES: [Output; 7] = [Output::V, Output::R, Output::P, Output::Phi, Output::Psi, Output::X, Output::Y];
 
 /// The FMI base type of a variable.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -108,6 +114,8 @@ pub enum Causality {
     CalculatedParameter,
     /// Computed by the model.
     Output,
+    /// Internal to the model (the state derivatives).
+    Local,
 }
 
 /// FMI 2.0 variability (§2.2.7).
@@ -153,6 +161,7 @@ impl Binding {
             Self::Parameter(_) | Self::Structural(_) => Causality::Parameter,
             Self::Calculated(_) => Causality::CalculatedParameter,
             Self::Output(_) => Causality::Output,
+            Self::Derivative(_) => Causality::Local,
         }
     }
 
@@ -161,7 +170,7 @@ impl Binding {
         match self {
             Self::Structural(_) => Variability::Fixed,
             Self::Parameter(_) | Self::Calculated(_) => Variability::Tunable,
-            Self::Input(_) | Self::Output(_) => Variability::Continuous,
+            Self::Input(_) | Self::Output(_) | Self::Derivative(_) => Variability::Continuous,
         }
     }
 }
@@ -182,6 +191,10 @@ const fn output(name: &'static str, vr: u32, which: Output, unit: Option<Unit>, 
     Variable { name, value_reference: vr, binding: Binding::Output(which), unit, description }
 }
 
+const fn derivative(name: &'static str, vr: u32, which: Output, unit: Unit, description: &'static str) -> Variable {
+    Variable { name, value_reference: vr, binding: Binding::Derivative(which), unit: Some(unit), description }
+}
+
 const fn structural(name: &'static str, vr: u32, which: Structural, description: &'static str) -> Variable {
     Variable { name, value_reference: vr, binding: Binding::Structural(which), unit: None, description }
 }
@@ -190,12 +203,12 @@ use RealParameter as P;
 use Unit as U;
 
 /// Number of Real variables (they come first in the table).
-pub const N_REALS: usize = 55;
+pub const N_REALS: usize = 62;
 /// Number of Integer variables (after the Reals).
 pub const N_INTEGERS: usize = 2;
 
 /// Every variable, in model-description order: Reals, then Integers, then Booleans.
-pub const VARIABLES: [Variable; 60] = [
+pub const VARIABLES: [Variable; 67] = [
     input("delta", 0, Input::Delta, U::Radian, "Road-wheel steer angle added to the maneuver's (SAE: positive steers right)"),
     input("u", 1, Input::U, U::MetrePerSecond, "Forward speed (held constant over a communication step; >= 1 m/s)"),
     parameter(2, P::M, Some(U::Kilogram), "Total vehicle mass"),
@@ -251,6 +264,13 @@ pub const VARIABLES: [Variable; 60] = [
     output("Fy2", 52, Output::Fy2, Some(U::Newton), "Rear axle lateral force"),
     output("yaw_gain_ss", 53, Output::YawGainSs, Some(U::PerSecond), "Steady-state yaw-rate gain r/delta at the current u (0 beyond the critical speed)"),
     output("max_eig_real", 54, Output::MaxEigReal, Some(U::PerSecond), "Largest real part of the linear model's eigenvalues at the current u (< 0: stable)"),
+    derivative("der(v)", 55, Output::V, U::MetrePerSecondSquared, "Time derivative of v (Model Exchange)"),
+    derivative("der(r)", 56, Output::R, U::RadianPerSecondSquared, "Time derivative of r (Model Exchange)"),
+    derivative("der(p)", 57, Output::P, U::RadianPerSecondSquared, "Time derivative of p (Model Exchange)"),
+    derivative("der(phi)", 58, Output::Phi, U::RadianPerSecond, "Time derivative of phi (Model Exchange)"),
+    derivative("der(psi)", 59, Output::Psi, U::RadianPerSecond, "Time derivative of psi (Model Exchange)"),
+    derivative("der(x)", 60, Output::X, U::MetrePerSecond, "Time derivative of x (Model Exchange)"),
+    derivative("der(y)", 61, Output::Y, U::MetrePerSecond, "Time derivative of y (Model Exchange)"),
     structural("load_transfer", 0, Structural::LoadTransfer, "Lateral load transfer: 1 elastic (each axle over the track), 2 the report's part 3 code"),
     structural("maneuver", 1, Structural::Maneuver, "Built-in maneuver: 0 none, 1 report handwheel sequence, 2 step steer, 3 steady circle, 4 sine with dwell"),
     structural("roll_dof", 0, Structural::RollDof, "3-DoF model with sprung-mass roll (false: 2-DoF yaw-plane model)"),
@@ -288,7 +308,7 @@ impl Binding {
             Self::Structural(Structural::ClampTireLoads) => StartValue::Boolean(defaults.clamp_tire_loads),
             Self::Structural(Structural::LoadTransfer) => StartValue::Integer(defaults.load_transfer as i32),
             Self::Structural(Structural::Maneuver) => StartValue::Integer(defaults.maneuver as i32),
-            Self::Calculated(_) | Self::Output(_) => return None,
+            Self::Calculated(_) | Self::Output(_) | Self::Derivative(_) => return None,
         })
     }
 
@@ -332,6 +352,50 @@ impl Output {
     }
 }
 
+/// The dynamic states: everything v̇, ṙ, ṗ depend on through the mass matrix and the tires.
+const DYNAMIC_STATES: &[&str] = &["v", "r", "p", "phi"];
+
+/// The knowns (inputs and continuous states, by name) an output or a state derivative depends on
+/// at any instant, for ModelStructure/Outputs and /Derivatives (FMI 2.0 §2.2.8). A state output
+/// depends on its state. The structure holds for every configuration (the union over the modes).
+pub fn dependencies(binding: Binding) -> Vec<&'static str> {
+    use Output as O;
+    let groups: &[&[&str]] = match binding {
+        Binding::Output(o) => match o {
+            O::V => &[&["v"]],
+            O::R => &[&["r"]],
+            O::P => &[&["p"]],
+            O::Phi => &[&["phi"]],
+            O::Psi => &[&["psi"]],
+            O::X => &[&["x"]],
+            O::Y => &[&["y"]],
+            O::Beta => &[&["u", "v"]],
+            O::AY | O::Fy1 => &[&["delta", "u"], DYNAMIC_STATES],
+            O::Fy2 => &[&["u"], DYNAMIC_STATES],
+            O::DeltaApplied | O::DeltaSw => &[&["delta", "u"]],
+            O::Alpha1 => &[&["delta", "u", "v", "r", "phi"]],
+            O::Alpha2 => &[&["u", "v", "r", "phi"]],
+            O::FzFl | O::FzFr | O::FzRl | O::FzRr | O::C1 | O::C2 => &[&["p", "phi"]],
+            O::YawGainSs | O::MaxEigReal => &[&["u"]],
+        },
+        Binding::Derivative(state) => match state {
+            O::V | O::R | O::P => &[&["delta", "u"], DYNAMIC_STATES],
+            O::Phi => &[&["p"]],
+            O::Psi => &[&["r"]],
+            _ => &[&["u", "v", "psi"]],
+        },
+        _ => &[],
+    };
+    sorted_by_index(groups)
+}
+
+fn sorted_by_index(groups: &[&[&'static str]]) -> Vec<&'static str> {
+    let mut names: Vec<&'static str> = groups.iter().flat_map(|g| g.iter().copied()).collect();
+    names.sort_by_key(|name| VARIABLES.iter().position(|v| v.name == *name));
+    names.dedup();
+    names
+}
+
 /// Knowns behind the closed-form handling quantities (K_us and what follows from it).
 const HANDLING: &[&str] = &[
     "m", "m_s", "x1", "x2", "h", "g", "K_phi_f", "K_phi_r", "C_f", "C_r", "tire_a", "tire_b", "eps1", "eps2",
@@ -362,12 +426,13 @@ pub fn initial_dependencies(binding: Binding) -> Vec<&'static str> {
             Output::YawGainSs => &[&["u"], HANDLING],
             Output::MaxEigReal => &[&["u"], HANDLING, DYNAMICS],
         },
+        // At the start the states are zero (SPEC §8): v̇, ṙ, ṗ follow from the steer; ẋ = u.
+        Binding::Derivative(Output::V | Output::R | Output::P) => &[STEER, HANDLING, DYNAMICS, STIFFNESS],
+        Binding::Derivative(Output::X) => &[&["u"]],
+        Binding::Derivative(_) => &[],
         Binding::Input(_) | Binding::Parameter(_) | Binding::Structural(_) => &[],
     };
-    let mut names: Vec<&'static str> = groups.iter().flat_map(|g| g.iter().copied()).collect();
-    names.sort_by_key(|name| VARIABLES.iter().position(|v| v.name == *name));
-    names.dedup();
-    names
+    sorted_by_index(groups)
 }
 
 #[cfg(test)]
