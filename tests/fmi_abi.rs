@@ -127,8 +127,9 @@ fn platform_and_version() {
 fn instantiate_refuses_bad_arguments_with_a_message() {
     assert!(Fmu::try_new("wrong-guid", fmi2Type_fmi2CoSimulation, "{not-the-guid}", false).is_none());
     assert!(messages("wrong-guid").iter().any(|m| m.contains("fmuGUID") && m.contains("{not-the-guid}")));
-    assert!(Fmu::try_new("model-exchange", fmi2Type_fmi2ModelExchange, GUID, false).is_none());
-    assert!(messages("model-exchange").iter().any(|m| m.contains("co-simulation only")));
+    assert!(Fmu::try_new("unknown-type", 7, GUID, false).is_none());
+    assert!(messages("unknown-type").iter().any(|m| m.contains("fmuType = 7")));
+    assert!(Fmu::try_new("model-exchange", fmi2Type_fmi2ModelExchange, GUID, false).is_some());
     assert!(Fmu::try_new("  ", fmi2Type_fmi2CoSimulation, GUID, false).is_none());
     let cb = callbacks();
     assert!(fmi2Instantiate(std::ptr::null(), fmi2Type_fmi2CoSimulation, c"x".as_ptr(), std::ptr::null(), &cb, 0, 0).is_null());
@@ -374,10 +375,18 @@ fn debug_logging_enables_warnings() {
 }
 
 #[test]
-fn unsupported_capabilities_say_so() {
-    let fmu = Fmu::new("capabilities");
+fn fmu_state_handles_are_checked_and_freeing_null_is_a_no_op() {
+    let fmu = Fmu::new("state-handles");
     let mut state: fmi2FMUstate = std::ptr::null_mut::<c_void>();
-    assert_eq!(fmi2GetFMUstate(fmu.c, &mut state), fmi2Status_fmi2Error);
-    assert!(fmu.logged().contains("canGetAndSetFMUstate"));
     assert_eq!(fmi2FreeFMUstate(fmu.c, &mut state), fmi2Status_fmi2OK, "freeing NULL is a no-op");
+    assert_eq!(fmi2GetFMUstate(fmu.c, &mut state), fmi2Status_fmi2OK);
+    assert!(!state.is_null());
+    let mut foreign = 0u64;
+    assert_eq!(fmi2SetFMUstate(fmu.c, (&mut foreign as *mut u64).cast()), fmi2Status_fmi2Error);
+    assert!(fmu.logged().contains("not a live FMU state"));
+    assert_eq!(fmi2Reset(fmu.c), fmi2Status_fmi2OK);
+    let copy = state;
+    assert_eq!(fmi2FreeFMUstate(fmu.c, &mut state), fmi2Status_fmi2OK);
+    assert!(state.is_null());
+    assert_eq!(fmi2SetFMUstate(fmu.c, copy), fmi2Status_fmi2Error, "a freed state is refused");
 }

@@ -1,4 +1,5 @@
-//! The C ABI of FMI 2.0 for co-simulation: the 34 functions of `fmi2Functions.h`, and the only
+//! The C ABI of FMI 2.0, Model Exchange and Co-Simulation: the 44 functions of
+//! `fmi2Functions.h`, and the only
 //! `unsafe` code of the crate. Each export converts pointers to safe values (argument checks
 //! first), calls the one `Instance` method it stands for inside `catch_unwind` (a panic never
 //! crosses the boundary: it becomes fmi2Fatal, FMI2-RULES 3), and turns the `FmiResult` into a
@@ -10,11 +11,15 @@
 #![allow(clippy::not_unsafe_ptr_arg_deref)]
 
 use std::ffi::{c_char, c_int, c_void, CStr, CString};
+use std::collections::BTreeSet;
 use std::panic::{catch_unwind, AssertUnwindSafe};
+use std::sync::Mutex;
 
 use fmi_sys::fmi2::*;
 
-use super::instance::{InstantiateArgs, Instance, InterfaceType, StatusKind};
+use super::fmu_state::FmuState;
+use super::guid::GUID;
+use super::instance::{InstantiateArgs, Instance, StatusKind};
 use super::logging::{LogCategory, Logger};
 use super::status::{FmiError, FmiResult, Status};
 
@@ -184,11 +189,7 @@ pub extern "C" fn fmi2Instantiate(
         let args = unsafe {
             InstantiateArgs {
                 instance_name: copy_string(instanceName),
-                interface_type: if fmuType == fmi2Type_fmi2CoSimulation {
-                    InterfaceType::CoSimulation
-                } else {
-                    InterfaceType::ModelExchange
-                },
+                fmu_type: fmuType,
                 guid: copy_string(fmuGUID),
                 resource_location: copy_string(fmuResourceLocation),
                 logging_on: loggingOn != 0,
@@ -334,52 +335,134 @@ pub extern "C" fn fmi2SetString(c: fmi2Component, vr: *const fmi2ValueReference,
 }
 const _: fmi2SetStringTYPE = Some(fmi2SetString);
 
+// --- FMU state (FMI 2.0 §2.1.8) -----------------------------------------------------------
+
+/// The FMU states this library handed out and has not freed. A handle is checked against it
+/// before any use, never dereferenced blindly (SPEC §9): NULL, freed or foreign pointers are
+/// refused. States are not bound to an instance: one may be restored into another instance.
+static LIVE_STATES: Mutex<BTreeSet<usize>> = Mutex::new(BTreeSet::new());
+
+fn live_states() -> std::sync::MutexGuard<'static, BTreeSet<usize>> {
+    // A panic while the lock was held cannot leave the set half-updated: recover it.
+    LIVE_STATES.lock().unwrap_or_else(|poisoned| poisoned.into_inner())
+}
+
+/// Runs `body` on the live state behind `handle`, holding the registry lock.
+fn with_live_state<T>(handle: fmi2FMUstate, body: impl FnOnce(&mut FmuState) -> FmiResult<T>) -> FmiResult<T> {
+    let live = live_states();
+    if !live.contains(&(handle as usize)) {
+        return Err(FmiError::error(format!("FMUstate {handle:?} is not a live FMU state of this FMU (NULL, freed or foreign)")));
+    }
+    // SAFETY: the registry holds exactly the pointers made by Box::into_raw below and not yet
+    // freed; the lock keeps them alive during `body`.
+    body(unsafe { &mut *handle.cast::<FmuState>() })
+}
+
+/// Hands out a new state.
+fn register(state: FmuState) -> fmi2FMUstate {
+    let handle = Box::into_raw(Box::new(state)).cast::<c_void>();
+    live_states().insert(handle as usize);
+    handle
+}
+
+#[no_mangle]
+pub extern "C" fn fmi2GetFMUstate(c: fmi2Component, FMUstate: *mut fmi2FMUstate) -> fmi2Status {
+    with_instance(c, "fmi2GetFMUstate", |instance| {
+        if FMUstate.is_null() {
+            return Err(FmiError::error("FMUstate is NULL"));
+        }
+        let saved = instance.get_fmu_state()?;
+        // SAFETY: a non-NULL out-pointer points to a writable fmi2FMUstate.
+        let existing = unsafe { *FMUstate };
+        if existing.is_null() {
+            unsafe { *FMUstate = register(saved) };
+            Ok(())
+        } else {
+            // A state handed out before is reused (FMI 2.0 §2.1.8).
+            with_live_state(existing, |state| {
+                *state = saved;
+                Ok(())
+            })
+        }
+    })
+}
+const _: fmi2GetFMUstateTYPE = Some(fmi2GetFMUstate);
+
+#[no_mangle]
+pub extern "C" fn fmi2SetFMUstate(c: fmi2Component, FMUstate: fmi2FMUstate) -> fmi2Status {
+    with_instance(c, "fmi2SetFMUstate", |instance| {
+        let saved = with_live_state(FMUstate, |state| Ok(state.clone()))?;
+        instance.set_fmu_state(&saved)
+    })
+}
+const _: fmi2SetFMUstateTYPE = Some(fmi2SetFMUstate);
+
+#[no_mangle]
+pub extern "C" fn fmi2FreeFMUstate(c: fmi2Component, FMUstate: *mut fmi2FMUstate) -> fmi2Status {
+    with_instance(c, "fmi2FreeFMUstate", |instance| {
+        instance.check_fmu_state_call()?;
+        // Freeing NULL, or a pointer to NULL, is a no-op (FMI2-RULES 7).
+        if FMUstate.is_null() || unsafe { (*FMUstate).is_null() } {
+            return Ok(());
+        }
+        let handle = unsafe { *FMUstate };
+        if !live_states().remove(&(handle as usize)) {
+            return Err(FmiError::error(format!("FMUstate {handle:?} is not a live FMU state of this FMU (NULL, freed or foreign)")));
+        }
+        // SAFETY: the handle was live, so it came from Box::into_raw and is freed only here.
+        drop(unsafe { Box::from_raw(handle.cast::<FmuState>()) });
+        unsafe { *FMUstate = std::ptr::null_mut() };
+        Ok(())
+    })
+}
+const _: fmi2FreeFMUstateTYPE = Some(fmi2FreeFMUstate);
+
+#[no_mangle]
+pub extern "C" fn fmi2SerializedFMUstateSize(c: fmi2Component, FMUstate: fmi2FMUstate, size: *mut usize) -> fmi2Status {
+    with_instance(c, "fmi2SerializedFMUstateSize", |instance| {
+        instance.check_fmu_state_call()?;
+        let length = with_live_state(FMUstate, |state| Ok(state.to_bytes(GUID).len()))?;
+        write_out(size, length)
+    })
+}
+const _: fmi2SerializedFMUstateSizeTYPE = Some(fmi2SerializedFMUstateSize);
+
+#[no_mangle]
+pub extern "C" fn fmi2SerializeFMUstate(c: fmi2Component, FMUstate: fmi2FMUstate, serializedState: *mut fmi2Byte, size: usize) -> fmi2Status {
+    with_instance(c, "fmi2SerializeFMUstate", |instance| {
+        instance.check_fmu_state_call()?;
+        let bytes = with_live_state(FMUstate, |state| Ok(state.to_bytes(GUID)))?;
+        if size != bytes.len() {
+            return Err(FmiError::error(format!("size = {size}: the serialized state takes {} bytes (fmi2SerializedFMUstateSize)", bytes.len())));
+        }
+        let target = unsafe { slice_mut(serializedState.cast::<u8>(), size, "serializedState[]")? };
+        target.copy_from_slice(&bytes);
+        Ok(())
+    })
+}
+const _: fmi2SerializeFMUstateTYPE = Some(fmi2SerializeFMUstate);
+
+#[no_mangle]
+pub extern "C" fn fmi2DeSerializeFMUstate(c: fmi2Component, serializedState: *const fmi2Byte, size: usize, FMUstate: *mut fmi2FMUstate) -> fmi2Status {
+    with_instance(c, "fmi2DeSerializeFMUstate", |instance| {
+        instance.check_fmu_state_call()?;
+        if FMUstate.is_null() {
+            return Err(FmiError::error("FMUstate is NULL"));
+        }
+        let bytes = unsafe { slice(serializedState.cast::<u8>(), size, "serializedState[]")? };
+        let state = FmuState::from_bytes(bytes, GUID).map_err(|e| FmiError::error(format!("refused: {e}")))?;
+        unsafe { *FMUstate = register(state) };
+        Ok(())
+    })
+}
+const _: fmi2DeSerializeFMUstateTYPE = Some(fmi2DeSerializeFMUstate);
+
 // --- Capabilities this FMU does not offer (its model description declares them false) -------
 
 /// The error of a function whose capability flag is false.
 fn not_offered(capability: &str) -> FmiResult {
     Err(FmiError::error(format!("not supported: the model description declares {capability}=\"false\"")))
 }
-
-#[no_mangle]
-pub extern "C" fn fmi2GetFMUstate(c: fmi2Component, _FMUstate: *mut fmi2FMUstate) -> fmi2Status {
-    with_instance(c, "fmi2GetFMUstate", |_| not_offered("canGetAndSetFMUstate"))
-}
-const _: fmi2GetFMUstateTYPE = Some(fmi2GetFMUstate);
-
-#[no_mangle]
-pub extern "C" fn fmi2SetFMUstate(c: fmi2Component, _FMUstate: fmi2FMUstate) -> fmi2Status {
-    with_instance(c, "fmi2SetFMUstate", |_| not_offered("canGetAndSetFMUstate"))
-}
-const _: fmi2SetFMUstateTYPE = Some(fmi2SetFMUstate);
-
-#[no_mangle]
-pub extern "C" fn fmi2FreeFMUstate(c: fmi2Component, FMUstate: *mut fmi2FMUstate) -> fmi2Status {
-    // Freeing a NULL state is a no-op (FMI2-RULES 7); this FMU never hands out any other.
-    if !FMUstate.is_null() && unsafe { (*FMUstate).is_null() } {
-        return fmi2Status_fmi2OK;
-    }
-    with_instance(c, "fmi2FreeFMUstate", |_| not_offered("canGetAndSetFMUstate"))
-}
-const _: fmi2FreeFMUstateTYPE = Some(fmi2FreeFMUstate);
-
-#[no_mangle]
-pub extern "C" fn fmi2SerializedFMUstateSize(c: fmi2Component, _FMUstate: fmi2FMUstate, _size: *mut usize) -> fmi2Status {
-    with_instance(c, "fmi2SerializedFMUstateSize", |_| not_offered("canSerializeFMUstate"))
-}
-const _: fmi2SerializedFMUstateSizeTYPE = Some(fmi2SerializedFMUstateSize);
-
-#[no_mangle]
-pub extern "C" fn fmi2SerializeFMUstate(c: fmi2Component, _FMUstate: fmi2FMUstate, _serializedState: *mut fmi2Byte, _size: usize) -> fmi2Status {
-    with_instance(c, "fmi2SerializeFMUstate", |_| not_offered("canSerializeFMUstate"))
-}
-const _: fmi2SerializeFMUstateTYPE = Some(fmi2SerializeFMUstate);
-
-#[no_mangle]
-pub extern "C" fn fmi2DeSerializeFMUstate(c: fmi2Component, _serializedState: *const fmi2Byte, _size: usize, _FMUstate: *mut fmi2FMUstate) -> fmi2Status {
-    with_instance(c, "fmi2DeSerializeFMUstate", |_| not_offered("canSerializeFMUstate"))
-}
-const _: fmi2DeSerializeFMUstateTYPE = Some(fmi2DeSerializeFMUstate);
 
 #[no_mangle]
 pub extern "C" fn fmi2GetDirectionalDerivative(
@@ -493,3 +576,97 @@ pub extern "C" fn fmi2GetStringStatus(c: fmi2Component, s: fmi2StatusKind, _valu
     with_instance(c, "fmi2GetStringStatus", |instance| instance.get_status(status_kind(s)?))
 }
 const _: fmi2GetStringStatusTYPE = Some(fmi2GetStringStatus);
+
+// --- Model Exchange (FMI 2.0 §3.2) ---------------------------------------------------------
+
+#[no_mangle]
+pub extern "C" fn fmi2SetTime(c: fmi2Component, time: fmi2Real) -> fmi2Status {
+    with_instance(c, "fmi2SetTime", |instance| instance.set_time(time))
+}
+const _: fmi2SetTimeTYPE = Some(fmi2SetTime);
+
+#[no_mangle]
+pub extern "C" fn fmi2SetContinuousStates(c: fmi2Component, x: *const fmi2Real, nx: usize) -> fmi2Status {
+    with_instance(c, "fmi2SetContinuousStates", |instance| instance.set_continuous_states(unsafe { slice(x, nx, "x[]")? }))
+}
+const _: fmi2SetContinuousStatesTYPE = Some(fmi2SetContinuousStates);
+
+#[no_mangle]
+pub extern "C" fn fmi2GetContinuousStates(c: fmi2Component, x: *mut fmi2Real, nx: usize) -> fmi2Status {
+    with_instance(c, "fmi2GetContinuousStates", |instance| instance.get_continuous_states(unsafe { slice_mut(x, nx, "x[]")? }))
+}
+const _: fmi2GetContinuousStatesTYPE = Some(fmi2GetContinuousStates);
+
+#[no_mangle]
+pub extern "C" fn fmi2GetDerivatives(c: fmi2Component, derivatives: *mut fmi2Real, nx: usize) -> fmi2Status {
+    with_instance(c, "fmi2GetDerivatives", |instance| {
+        instance.get_derivatives(unsafe { slice_mut(derivatives, nx, "derivatives[]")? })
+    })
+}
+const _: fmi2GetDerivativesTYPE = Some(fmi2GetDerivatives);
+
+#[no_mangle]
+pub extern "C" fn fmi2GetNominalsOfContinuousStates(c: fmi2Component, x_nominal: *mut fmi2Real, nx: usize) -> fmi2Status {
+    with_instance(c, "fmi2GetNominalsOfContinuousStates", |instance| {
+        instance.get_nominals_of_continuous_states(unsafe { slice_mut(x_nominal, nx, "x_nominal[]")? })
+    })
+}
+const _: fmi2GetNominalsOfContinuousStatesTYPE = Some(fmi2GetNominalsOfContinuousStates);
+
+#[no_mangle]
+pub extern "C" fn fmi2GetEventIndicators(c: fmi2Component, eventIndicators: *mut fmi2Real, ni: usize) -> fmi2Status {
+    with_instance(c, "fmi2GetEventIndicators", |instance| {
+        instance.get_event_indicators(unsafe { slice_mut(eventIndicators, ni, "eventIndicators[]")? })
+    })
+}
+const _: fmi2GetEventIndicatorsTYPE = Some(fmi2GetEventIndicators);
+
+#[no_mangle]
+pub extern "C" fn fmi2EnterEventMode(c: fmi2Component) -> fmi2Status {
+    with_instance(c, "fmi2EnterEventMode", Instance::enter_event_mode)
+}
+const _: fmi2EnterEventModeTYPE = Some(fmi2EnterEventMode);
+
+#[no_mangle]
+pub extern "C" fn fmi2NewDiscreteStates(c: fmi2Component, eventInfo: *mut fmi2EventInfo) -> fmi2Status {
+    with_instance(c, "fmi2NewDiscreteStates", |instance| {
+        if eventInfo.is_null() {
+            return Err(FmiError::error("eventInfo is NULL"));
+        }
+        let info = instance.new_discrete_states()?;
+        let event_info = fmi2EventInfo {
+            newDiscreteStatesNeeded: 0,
+            terminateSimulation: c_int::from(info.terminate_simulation),
+            nominalsOfContinuousStatesChanged: 0,
+            valuesOfContinuousStatesChanged: 0,
+            nextEventTimeDefined: c_int::from(info.next_event_time.is_some()),
+            nextEventTime: info.next_event_time.unwrap_or(0.0),
+        };
+        write_out(eventInfo, event_info)
+    })
+}
+const _: fmi2NewDiscreteStatesTYPE = Some(fmi2NewDiscreteStates);
+
+#[no_mangle]
+pub extern "C" fn fmi2EnterContinuousTimeMode(c: fmi2Component) -> fmi2Status {
+    with_instance(c, "fmi2EnterContinuousTimeMode", Instance::enter_continuous_time_mode)
+}
+const _: fmi2EnterContinuousTimeModeTYPE = Some(fmi2EnterContinuousTimeMode);
+
+#[no_mangle]
+pub extern "C" fn fmi2CompletedIntegratorStep(
+    c: fmi2Component,
+    _noSetFMUStatePriorToCurrentPoint: fmi2Boolean,
+    enterEventMode: *mut fmi2Boolean,
+    terminateSimulation: *mut fmi2Boolean,
+) -> fmi2Status {
+    with_instance(c, "fmi2CompletedIntegratorStep", |instance| {
+        if enterEventMode.is_null() || terminateSimulation.is_null() {
+            return Err(FmiError::error("enterEventMode or terminateSimulation is NULL"));
+        }
+        let completion = instance.completed_integrator_step()?;
+        write_out(enterEventMode, c_int::from(completion.enter_event_mode))?;
+        write_out(terminateSimulation, c_int::from(completion.terminate_simulation))
+    })
+}
+const _: fmi2CompletedIntegratorStepTYPE = Some(fmi2CompletedIntegratorStep);

@@ -1,5 +1,6 @@
-//! The safe FMI 2.0 co-simulation instance: one method per FMI function, each checking its
-//! arguments and the state machine first, returning `FmiResult`; `ffi` turns that into a status.
+//! The safe FMI 2.0 instance, Model Exchange or Co-Simulation: one method per FMI function, each
+//! checking its arguments and the state machine first, returning `FmiResult`; `ffi` turns that
+//! into a status.
 
 use std::path::PathBuf;
 
@@ -8,6 +9,7 @@ use crate::model::parameters::{LoadTransfer, ManeuverKind, Parameters};
 use crate::model::simulation::{Inputs, Simulation, StepError};
 use crate::model::validity::{check_real_parameter, check_speed, check_steer};
 
+use super::fmu_state::{FmuState, ParametersRecord, SimulationRecord};
 use super::guid::GUID;
 use super::logging::{LogCategory, LogFilter, Logger};
 use super::resource_location::resource_path;
@@ -18,10 +20,21 @@ use super::variables::{self, BaseType, Binding, Calculated, Input, Output, Struc
 /// fmi2Type: the interface an importer asks for.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum InterfaceType {
-    /// fmi2ModelExchange (not offered by this FMU).
+    /// fmi2ModelExchange.
     ModelExchange,
     /// fmi2CoSimulation.
     CoSimulation,
+}
+
+impl InterfaceType {
+    /// The interface of an fmi2Type code.
+    pub fn from_code(code: u32) -> Option<Self> {
+        match code {
+            0 => Some(Self::ModelExchange),
+            1 => Some(Self::CoSimulation),
+            _ => None,
+        }
+    }
 }
 
 /// The arguments of fmi2Instantiate, already copied out of the caller's memory.
@@ -29,8 +42,8 @@ pub enum InterfaceType {
 pub struct InstantiateArgs {
     /// instanceName (None: NULL).
     pub instance_name: Option<String>,
-    /// fmuType.
-    pub interface_type: InterfaceType,
+    /// fmuType, as the fmi2Type code (0 Model Exchange, 1 Co-Simulation).
+    pub fmu_type: u32,
     /// fmuGUID (None: NULL).
     pub guid: Option<String>,
     /// fmuResourceLocation (None: NULL).
@@ -50,6 +63,24 @@ pub enum StatusKind {
     LastSuccessfulTime,
     /// fmi2Terminated
     Terminated,
+}
+
+/// fmi2EventInfo of fmi2NewDiscreteStates (FMI 2.0 §3.2.2).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct EventInfo {
+    /// The FMU asks the importer to stop.
+    pub terminate_simulation: bool,
+    /// The next time event (a kink of the maneuver), if any.
+    pub next_event_time: Option<f64>,
+}
+
+/// What fmi2CompletedIntegratorStep tells the importer.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct StepCompletion {
+    /// Call fmi2EnterEventMode now.
+    pub enter_event_mode: bool,
+    /// Stop the simulation (the state became non-finite).
+    pub terminate_simulation: bool,
 }
 
 /// The experiment of fmi2SetupExperiment.
@@ -86,6 +117,7 @@ fn time_tolerance(t: f64) -> f64 {
 /// One FMU instance.
 pub struct Instance {
     name: String,
+    interface: InterfaceType,
     logger: Box<dyn Logger>,
     log_filter: LogFilter,
     state: ModelState,
@@ -115,9 +147,9 @@ impl Instance {
             Some(_) => return refuse("instanceName is empty".into()),
             None => return refuse("instanceName is NULL".into()),
         };
-        if args.interface_type != InterfaceType::CoSimulation {
-            return refuse(format!("fmuType = {:?}: this FMU implements co-simulation only", args.interface_type));
-        }
+        let Some(interface) = InterfaceType::from_code(args.fmu_type) else {
+            return refuse(format!("fmuType = {} is neither fmi2ModelExchange (0) nor fmi2CoSimulation (1)", args.fmu_type));
+        };
         match args.guid.as_deref() {
             Some(guid) if guid == GUID => {}
             Some(guid) => {
@@ -128,6 +160,7 @@ impl Instance {
         let resource_path = args.resource_location.as_deref().and_then(resource_path);
         let instance = Instance {
             name,
+            interface,
             logger,
             log_filter: LogFilter::new(args.logging_on),
             state: ModelState::Instantiated,
@@ -225,7 +258,10 @@ impl Instance {
         Call::ExitInitializationMode.check(self.state)?;
         self.current_outputs()?;
         self.warn_once_about_range()?;
-        self.state = ModelState::StepComplete;
+        self.state = match self.interface {
+            InterfaceType::ModelExchange => ModelState::EventMode,
+            InterfaceType::CoSimulation => ModelState::StepComplete,
+        };
         self.log(Status::Ok, &format!("fmi2ExitInitializationMode: initialized at t = {}", self.settings.experiment.start_time));
         Ok(())
     }
@@ -353,6 +389,12 @@ impl Instance {
                     self.settings.inputs.u = value;
                 }
                 Binding::Parameter(p) => {
+                    if self.state == ModelState::ContinuousTimeMode {
+                        return Err(FmiError::error(format!(
+                            "{} is a tunable parameter: in Model Exchange it can change in event mode only (FMI 2.0 section 3.2.3)",
+                            variable.name
+                        )));
+                    }
                     check_real_parameter(p, value)?;
                     self.settings.params.set_real(p, value);
                     self.parameters_changed = true;
@@ -524,6 +566,188 @@ impl Instance {
             StatusKind::Terminated => Ok(self.terminated),
             _ => Err(FmiError::error(format!("fmi2GetBooleanStatus provides fmi2Terminated only, not {kind:?}"))),
         }
+    }
+}
+
+/// Number of continuous states (Model Exchange).
+pub const N_CONTINUOUS_STATES: usize = variables::STATES.len();
+
+impl Instance {
+    fn check_count(what: &str, n: usize, expected: usize) -> FmiResult {
+        if n == expected {
+            Ok(())
+        } else {
+            Err(FmiError::error(format!("{what} = {n}: this FMU has {expected}")))
+        }
+    }
+
+    /// fmi2SetTime (Model Exchange).
+    pub fn set_time(&mut self, time: f64) -> FmiResult {
+        Call::SetTime.check(self.state)?;
+        if !time.is_finite() {
+            return Err(FmiError::error(format!("time = {time}: must be finite")));
+        }
+        let simulation = self.simulation()?;
+        let state = *simulation.state();
+        simulation.set_time_and_state(time, state);
+        self.outputs = None;
+        Ok(())
+    }
+
+    /// fmi2SetContinuousStates (Model Exchange): x = [v, r, p, φ, ψ, X, Y].
+    pub fn set_continuous_states(&mut self, x: &[f64]) -> FmiResult {
+        Call::SetContinuousStates.check(self.state)?;
+        Self::check_count("nx", x.len(), N_CONTINUOUS_STATES)?;
+        if let Some((i, value)) = x.iter().enumerate().find(|(_, v)| !v.is_finite()) {
+            return Err(FmiError::error(format!("x[{i}] ({}) = {value}: must be finite", variables::STATES[i].name())));
+        }
+        let simulation = self.simulation()?;
+        let time = simulation.time();
+        simulation.set_time_and_state(time, crate::model::equations::State::from_column_slice(x));
+        self.outputs = None;
+        Ok(())
+    }
+
+    /// fmi2GetContinuousStates (Model Exchange).
+    pub fn get_continuous_states(&mut self, x: &mut [f64]) -> FmiResult {
+        Call::GetContinuousStates.check(self.state)?;
+        Self::check_count("nx", x.len(), N_CONTINUOUS_STATES)?;
+        x.copy_from_slice(self.simulation()?.state().as_slice());
+        Ok(())
+    }
+
+    /// fmi2GetDerivatives (Model Exchange).
+    pub fn get_derivatives(&mut self, dx: &mut [f64]) -> FmiResult {
+        Call::GetDerivatives.check(self.state)?;
+        Self::check_count("nx", dx.len(), N_CONTINUOUS_STATES)?;
+        let inputs = self.settings.inputs;
+        let derivative = self.simulation()?.derivative(inputs);
+        if let Some(i) = derivative.iter().position(|d| !d.is_finite()) {
+            return Err(FmiError::error(format!("the derivative of {} is not finite: the state has diverged", variables::STATES[i].name())));
+        }
+        dx.copy_from_slice(derivative.as_slice());
+        Ok(())
+    }
+
+    /// fmi2GetNominalsOfContinuousStates: 1 for every state (they are O(1) in SI units).
+    pub fn get_nominals_of_continuous_states(&mut self, nominals: &mut [f64]) -> FmiResult {
+        Call::GetNominalsOfContinuousStates.check(self.state)?;
+        Self::check_count("nx", nominals.len(), N_CONTINUOUS_STATES)?;
+        nominals.fill(1.0);
+        Ok(())
+    }
+
+    /// fmi2GetEventIndicators: this FMU has none (its events are time events).
+    pub fn get_event_indicators(&mut self, indicators: &[f64]) -> FmiResult {
+        Call::GetEventIndicators.check(self.state)?;
+        Self::check_count("ni", indicators.len(), 0)
+    }
+
+    /// fmi2EnterEventMode.
+    pub fn enter_event_mode(&mut self) -> FmiResult {
+        Call::EnterEventMode.check(self.state)?;
+        self.state = ModelState::EventMode;
+        Ok(())
+    }
+
+    /// fmi2NewDiscreteStates: no discrete states; announces the next kink of the maneuver as a
+    /// time event, so the importer's integrator restarts there.
+    pub fn new_discrete_states(&mut self) -> FmiResult<EventInfo> {
+        Call::NewDiscreteStates.check(self.state)?;
+        let simulation = self.simulation()?;
+        let next_event_time = simulation.next_kink_after(simulation.time());
+        Ok(EventInfo { terminate_simulation: self.terminated, next_event_time })
+    }
+
+    /// fmi2EnterContinuousTimeMode.
+    pub fn enter_continuous_time_mode(&mut self) -> FmiResult {
+        Call::EnterContinuousTimeMode.check(self.state)?;
+        self.state = ModelState::ContinuousTimeMode;
+        Ok(())
+    }
+
+    /// fmi2CompletedIntegratorStep: checks the range of validity (warnings once) and asks to stop
+    /// when the state is no longer finite.
+    pub fn completed_integrator_step(&mut self) -> FmiResult<StepCompletion> {
+        Call::CompletedIntegratorStep.check(self.state)?;
+        let finite = self.simulation()?.state().iter().all(|x| x.is_finite());
+        if !finite {
+            self.terminated = true;
+            self.log(Status::Discard, "fmi2CompletedIntegratorStep: the state is not finite (an unstable vehicle); terminate the simulation");
+            return Ok(StepCompletion { enter_event_mode: false, terminate_simulation: true });
+        }
+        self.warn_once_about_range()?;
+        Ok(StepCompletion::default())
+    }
+
+    /// fmi2GetFMUstate: a copy of everything that affects the future (FMI 2.0 §2.1.8).
+    pub fn get_fmu_state(&mut self) -> FmiResult<FmuState> {
+        Call::FmuState.check(self.state)?;
+        let simulation = self.simulation.as_ref().map(|s| SimulationRecord {
+            params: ParametersRecord::new(s.vehicle().params()),
+            time: s.time(),
+            state: (*s.state()).into(),
+            discretization_keys: s.discretization_keys(),
+        });
+        let w = self.warned;
+        Ok(FmuState {
+            model_exchange: self.interface == InterfaceType::ModelExchange,
+            model_state: self.state as u8,
+            params: ParametersRecord::new(&self.settings.params),
+            delta: self.settings.inputs.delta,
+            u: self.settings.inputs.u,
+            start_time: self.settings.experiment.start_time,
+            stop_time: self.settings.experiment.stop_time,
+            parameters_changed: self.parameters_changed,
+            simulation,
+            warned: [w.lateral_acceleration_high, w.attack_angle_high, w.wheel_lifted, w.beyond_critical_speed],
+            terminated: self.terminated,
+        })
+    }
+
+    /// fmi2SetFMUstate: restores a state saved by this or another instance of the same FMU and
+    /// interface type. The saved state is checked whole before anything changes.
+    pub fn set_fmu_state(&mut self, saved: &FmuState) -> FmiResult {
+        Call::FmuState.check(self.state)?;
+        let interface = if saved.model_exchange { InterfaceType::ModelExchange } else { InterfaceType::CoSimulation };
+        if interface != self.interface {
+            return Err(FmiError::error(format!("the FMU state was saved by a {interface:?} instance; this is a {:?} instance", self.interface)));
+        }
+        let invalid = |e: String| FmiError::error(format!("invalid FMU state: {e}"));
+        let model_state = *ModelState::ALL
+            .get(usize::from(saved.model_state))
+            .ok_or_else(|| invalid(format!("state-machine state {}", saved.model_state)))?;
+        let params = saved.params.parameters().map_err(invalid)?;
+        check_steer(saved.delta).map_err(|e| invalid(e.to_string()))?;
+        check_speed(saved.u).map_err(|e| invalid(e.to_string()))?;
+        let simulation = match &saved.simulation {
+            None => None,
+            Some(record) => {
+                let mut simulation = Simulation::new(&record.params.parameters().map_err(invalid)?, record.time)
+                    .map_err(|e| invalid(e.to_string()))?;
+                simulation.set_time_and_state(record.time, record.state.into());
+                simulation.restore_discretizations(record.discretization_keys);
+                Some(simulation)
+            }
+        };
+        self.settings = Settings {
+            params,
+            inputs: Inputs { delta: saved.delta, u: saved.u },
+            experiment: Experiment { start_time: saved.start_time, stop_time: saved.stop_time },
+        };
+        self.simulation = simulation;
+        self.parameters_changed = saved.parameters_changed;
+        self.outputs = None;
+        let [a, b, c, d] = saved.warned;
+        self.warned = Diagnostics { lateral_acceleration_high: a, attack_angle_high: b, wheel_lifted: c, beyond_critical_speed: d };
+        self.terminated = saved.terminated;
+        self.state = model_state;
+        Ok(())
+    }
+
+    /// Checks that an FMU state call is allowed now (the `ffi` module handles the pointers).
+    pub fn check_fmu_state_call(&self) -> FmiResult {
+        Call::FmuState.check(self.state)
     }
 }
 

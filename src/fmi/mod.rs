@@ -10,3 +10,4 @@ pub mod state_machine;
 pub mod status;
 pub mod ffi;
 pub mod guid;
+pub mod fmu_state;

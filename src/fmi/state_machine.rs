@@ -1,5 +1,6 @@
-//! The co-simulation state machine of FMI 2.0 §4.2.4: the states and, for each function, the
-//! states it may be called in (one mask per function, as in the Reference FMUs).
+//! The state machines of FMI 2.0 (§3.2.3 Model Exchange, §4.2.4 Co-Simulation): the states and,
+//! for each function, the states it may be called in (one mask per function, as in the
+//! Reference FMUs).
 
 use super::status::{FmiError, FmiResult};
 
@@ -10,7 +11,11 @@ pub enum ModelState {
     Instantiated,
     /// Between fmi2EnterInitializationMode and fmi2ExitInitializationMode.
     InitializationMode,
-    /// Initialized; between steps.
+    /// Model Exchange: initialized, at an event (discrete changes, tunable parameters).
+    EventMode,
+    /// Model Exchange: between events; the importer integrates the continuous states.
+    ContinuousTimeMode,
+    /// Co-Simulation: initialized; between steps.
     StepComplete,
     /// A step returned fmi2Discard; the run cannot go on but outputs are readable.
     StepFailed,
@@ -23,14 +28,27 @@ pub enum ModelState {
 }
 
 impl ModelState {
-    const fn bit(self) -> u8 {
-        1 << self as u8
+    /// Every state, in declaration order (`state as u8` is the position).
+    pub const ALL: [ModelState; 9] = [
+        Self::Instantiated,
+        Self::InitializationMode,
+        Self::EventMode,
+        Self::ContinuousTimeMode,
+        Self::StepComplete,
+        Self::StepFailed,
+        Self::Terminated,
+        Self::Error,
+        Self::Fatal,
+    ];
+
+    const fn bit(self) -> u16 {
+        1 << self as u16
     }
 }
 
 /// A set of states, as a bit mask.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub struct StateMask(u8);
+pub struct StateMask(u16);
 
 impl StateMask {
     const fn of(states: &[ModelState]) -> Self {
@@ -51,10 +69,20 @@ impl StateMask {
 
 use ModelState::*;
 
-/// Every state an instance can be freed or reset in.
-const ANY_LIVE: StateMask = StateMask::of(&[Instantiated, InitializationMode, StepComplete, StepFailed, Terminated, Error]);
-/// States whose values can be read (FMI 2.0 §4.2.4 table: fmi2GetXXX).
-const READABLE: StateMask = StateMask::of(&[InitializationMode, StepComplete, StepFailed, Terminated, Error]);
+/// Every state an instance can be freed, reset or have its FMU state saved or restored in.
+const ANY_LIVE: StateMask = StateMask::of(&[
+    Instantiated,
+    InitializationMode,
+    EventMode,
+    ContinuousTimeMode,
+    StepComplete,
+    StepFailed,
+    Terminated,
+    Error,
+]);
+/// States whose values can be read (fmi2GetXXX, fmi2GetDirectionalDerivative).
+const READABLE: StateMask =
+    StateMask::of(&[InitializationMode, EventMode, ContinuousTimeMode, StepComplete, StepFailed, Terminated, Error]);
 
 /// The FMI functions that take an instance, for the allowed-state check and the log.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -74,24 +102,50 @@ pub enum Call {
     SetInteger,
     SetBoolean,
     SetString,
+    FmuState,
+    GetDirectionalDerivative,
     DoStep,
     GetStatus,
+    SetTime,
+    SetContinuousStates,
+    GetContinuousStates,
+    GetDerivatives,
+    GetNominalsOfContinuousStates,
+    GetEventIndicators,
+    EnterEventMode,
+    NewDiscreteStates,
+    EnterContinuousTimeMode,
+    CompletedIntegratorStep,
 }
 
 impl Call {
     /// The states this function may be called in.
     pub fn allowed(self) -> StateMask {
         match self {
-            Call::SetDebugLogging | Call::Reset => ANY_LIVE,
+            Call::SetDebugLogging | Call::Reset | Call::FmuState => ANY_LIVE,
             Call::SetupExperiment | Call::EnterInitializationMode => StateMask::of(&[Instantiated]),
             Call::ExitInitializationMode => StateMask::of(&[InitializationMode]),
-            Call::Terminate => StateMask::of(&[StepComplete, StepFailed]),
-            Call::GetReal | Call::GetInteger | Call::GetBoolean | Call::GetString => READABLE,
-            Call::SetReal | Call::SetInteger | Call::SetBoolean | Call::SetString => {
-                StateMask::of(&[Instantiated, InitializationMode, StepComplete])
+            Call::Terminate => StateMask::of(&[EventMode, ContinuousTimeMode, StepComplete, StepFailed]),
+            Call::GetReal | Call::GetInteger | Call::GetBoolean | Call::GetString | Call::GetDirectionalDerivative => {
+                READABLE
+            }
+            Call::SetReal => StateMask::of(&[Instantiated, InitializationMode, EventMode, ContinuousTimeMode, StepComplete]),
+            Call::SetInteger | Call::SetBoolean | Call::SetString => {
+                StateMask::of(&[Instantiated, InitializationMode, EventMode, StepComplete])
             }
             Call::DoStep => StateMask::of(&[StepComplete]),
             Call::GetStatus => StateMask::of(&[StepComplete, StepFailed, Terminated]),
+            Call::SetTime => StateMask::of(&[EventMode, ContinuousTimeMode]),
+            Call::SetContinuousStates | Call::CompletedIntegratorStep => StateMask::of(&[ContinuousTimeMode]),
+            Call::GetContinuousStates | Call::GetEventIndicators => {
+                StateMask::of(&[InitializationMode, EventMode, ContinuousTimeMode, Terminated, Error])
+            }
+            Call::GetDerivatives => StateMask::of(&[EventMode, ContinuousTimeMode, Terminated, Error]),
+            Call::GetNominalsOfContinuousStates => {
+                StateMask::of(&[Instantiated, EventMode, ContinuousTimeMode, Terminated, Error])
+            }
+            Call::EnterEventMode => StateMask::of(&[EventMode, ContinuousTimeMode]),
+            Call::NewDiscreteStates | Call::EnterContinuousTimeMode => StateMask::of(&[EventMode]),
         }
     }
 
@@ -129,5 +183,15 @@ mod tests {
         assert!(Call::GetReal.check(Error).is_ok());
         assert!(Call::SetReal.check(Error).is_err());
         assert!(Call::Reset.check(Error).is_ok());
+    }
+
+    #[test]
+    fn continuous_states_are_set_only_in_continuous_time_mode() {
+        assert!(Call::SetContinuousStates.check(ContinuousTimeMode).is_ok());
+        for state in [Instantiated, InitializationMode, EventMode, StepComplete, Terminated] {
+            assert!(Call::SetContinuousStates.check(state).is_err(), "{state:?}");
+        }
+        assert!(Call::NewDiscreteStates.check(ContinuousTimeMode).is_err());
+        assert!(Call::DoStep.check(EventMode).is_err());
     }
 }

@@ -339,16 +339,9 @@ pub fn by_name(name: &str) -> Option<&'static Variable> {
 }
 
 impl Output {
-    /// The inputs this output depends on directly (its feedthrough, for ModelStructure/Outputs).
-    pub fn direct_inputs(self) -> &'static [Input] {
-        use Output as O;
-        match self {
-            O::V | O::R | O::P | O::Phi | O::Psi | O::X | O::Y => &[],
-            O::FzFl | O::FzFr | O::FzRl | O::FzRr | O::C1 | O::C2 => &[],
-            // u enters through 1/u terms and, with the steady circle, through the circle's steer.
-            O::AY | O::DeltaApplied | O::DeltaSw | O::Alpha1 | O::Fy1 => &[Input::Delta, Input::U],
-            O::Beta | O::Alpha2 | O::Fy2 | O::YawGainSs | O::MaxEigReal => &[Input::U],
-        }
+    /// The interface name of this output.
+    pub fn name(self) -> &'static str {
+        VARIABLES.iter().find(|v| v.binding == Binding::Output(self)).map_or("?", |v| v.name)
     }
 }
 
