@@ -1,6 +1,7 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="vehicle" guid="{dc0ec836-c345-5947-b118-d0f00957e23b}" description="FMI 2.0 co-simulation FMU of the ME-565 Simulation 4 vehicle model (2-DoF / 3-DoF, roll, load-dependent tires)" author="vehicle.fmu developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="vehicle-codegen" variableNamingConvention="flat">
-  <CoSimulation modelIdentifier="vehicle" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="false" canSerializeFMUstate="false" providesDirectionalDerivative="false"/>
+<fmiModelDescription fmiVersion="2.0" modelName="vehicle" guid="{22c5e1c8-5b22-52b1-abee-7729669c8e81}" description="FMI 2.0 FMU (Model Exchange and Co-Simulation) of the ME-565 Simulation 4 vehicle model (2-DoF / 3-DoF, roll, load-dependent tires)" author="vehicle.fmu developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="vehicle-codegen" variableNamingConvention="flat" numberOfEventIndicators="0">
+  <ModelExchange modelIdentifier="vehicle" needsExecutionTool="false" completedIntegratorStepNotNeeded="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
+  <CoSimulation modelIdentifier="vehicle" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
     <Unit name="m">
       <BaseUnit m="1"/>
@@ -307,25 +308,25 @@
       <Real declaredType="Rate"/>
     </ScalarVariable>
     <ScalarVariable name="der(v)" valueReference="55" description="Time derivative of v (Model Exchange)" causality="local" variability="continuous" initial="calculated">
-      <Real declaredType="Acceleration"/>
+      <Real declaredType="Acceleration" derivative="33"/>
     </ScalarVariable>
     <ScalarVariable name="der(r)" valueReference="56" description="Time derivative of r (Model Exchange)" causality="local" variability="continuous" initial="calculated">
-      <Real declaredType="AngularAcceleration"/>
+      <Real declaredType="AngularAcceleration" derivative="34"/>
     </ScalarVariable>
     <ScalarVariable name="der(p)" valueReference="57" description="Time derivative of p (Model Exchange)" causality="local" variability="continuous" initial="calculated">
-      <Real declaredType="AngularAcceleration"/>
+      <Real declaredType="AngularAcceleration" derivative="35"/>
     </ScalarVariable>
     <ScalarVariable name="der(phi)" valueReference="58" description="Time derivative of phi (Model Exchange)" causality="local" variability="continuous" initial="calculated">
-      <Real declaredType="AngularVelocity"/>
+      <Real declaredType="AngularVelocity" derivative="36"/>
     </ScalarVariable>
     <ScalarVariable name="der(psi)" valueReference="59" description="Time derivative of psi (Model Exchange)" causality="local" variability="continuous" initial="calculated">
-      <Real declaredType="AngularVelocity"/>
+      <Real declaredType="AngularVelocity" derivative="39"/>
     </ScalarVariable>
     <ScalarVariable name="der(x)" valueReference="60" description="Time derivative of x (Model Exchange)" causality="local" variability="continuous" initial="calculated">
-      <Real declaredType="Velocity"/>
+      <Real declaredType="Velocity" derivative="40"/>
     </ScalarVariable>
     <ScalarVariable name="der(y)" valueReference="61" description="Time derivative of y (Model Exchange)" causality="local" variability="continuous" initial="calculated">
-      <Real declaredType="Velocity"/>
+      <Real declaredType="Velocity" derivative="41"/>
     </ScalarVariable>
     <ScalarVariable name="load_transfer" valueReference="0" description="Lateral load transfer: 1 elastic (each axle over the track), 2 the report&apos;s part 3 code" causality="parameter" variability="fixed" initial="exact">
       <Integer declaredType="LoadTransferMode" start="1"/>
@@ -345,30 +346,39 @@
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="33" dependencies=""/>
-      <Unknown index="34" dependencies=""/>
-      <Unknown index="35" dependencies=""/>
-      <Unknown index="36" dependencies=""/>
-      <Unknown index="37" dependencies="2"/>
-      <Unknown index="38" dependencies="1 2"/>
-      <Unknown index="39" dependencies=""/>
-      <Unknown index="40" dependencies=""/>
-      <Unknown index="41" dependencies=""/>
+      <Unknown index="33" dependencies="33"/>
+      <Unknown index="34" dependencies="34"/>
+      <Unknown index="35" dependencies="35"/>
+      <Unknown index="36" dependencies="36"/>
+      <Unknown index="37" dependencies="2 33"/>
+      <Unknown index="38" dependencies="1 2 33 34 35 36"/>
+      <Unknown index="39" dependencies="39"/>
+      <Unknown index="40" dependencies="40"/>
+      <Unknown index="41" dependencies="41"/>
       <Unknown index="42" dependencies="1 2"/>
       <Unknown index="43" dependencies="1 2"/>
-      <Unknown index="44" dependencies="1 2"/>
-      <Unknown index="45" dependencies="2"/>
-      <Unknown index="46" dependencies=""/>
-      <Unknown index="47" dependencies=""/>
-      <Unknown index="48" dependencies=""/>
-      <Unknown index="49" dependencies=""/>
-      <Unknown index="50" dependencies=""/>
-      <Unknown index="51" dependencies=""/>
-      <Unknown index="52" dependencies="1 2"/>
-      <Unknown index="53" dependencies="2"/>
+      <Unknown index="44" dependencies="1 2 33 34 36"/>
+      <Unknown index="45" dependencies="2 33 34 36"/>
+      <Unknown index="46" dependencies="35 36"/>
+      <Unknown index="47" dependencies="35 36"/>
+      <Unknown index="48" dependencies="35 36"/>
+      <Unknown index="49" dependencies="35 36"/>
+      <Unknown index="50" dependencies="35 36"/>
+      <Unknown index="51" dependencies="35 36"/>
+      <Unknown index="52" dependencies="1 2 33 34 35 36"/>
+      <Unknown index="53" dependencies="2 33 34 35 36"/>
       <Unknown index="54" dependencies="2"/>
       <Unknown index="55" dependencies="2"/>
     </Outputs>
+    <Derivatives>
+      <Unknown index="56" dependencies="1 2 33 34 35 36"/>
+      <Unknown index="57" dependencies="1 2 33 34 35 36"/>
+      <Unknown index="58" dependencies="1 2 33 34 35 36"/>
+      <Unknown index="59" dependencies="35"/>
+      <Unknown index="60" dependencies="34"/>
+      <Unknown index="61" dependencies="2 33 39"/>
+      <Unknown index="62" dependencies="2 33 39"/>
+    </Derivatives>
     <InitialUnknowns>
       <Unknown index="29" dependencies="3 4 5 6 7 12 13 16 17 18 19 20 21 22 23 65 66"/>
       <Unknown index="30" dependencies="4 7 12 13 23 65"/>
@@ -397,6 +407,13 @@
       <Unknown index="53" dependencies=""/>
       <Unknown index="54" dependencies="2 3 4 5 6 7 12 13 16 17 18 19 20 21 22 23 65 66"/>
       <Unknown index="55" dependencies="2 3 4 5 6 7 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 65 66"/>
+      <Unknown index="56" dependencies="1 2 3 4 5 6 7 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 25 26 27 28 64 65 66"/>
+      <Unknown index="57" dependencies="1 2 3 4 5 6 7 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 25 26 27 28 64 65 66"/>
+      <Unknown index="58" dependencies="1 2 3 4 5 6 7 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 25 26 27 28 64 65 66"/>
+      <Unknown index="59" dependencies=""/>
+      <Unknown index="60" dependencies=""/>
+      <Unknown index="61" dependencies="2"/>
+      <Unknown index="62" dependencies=""/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -8,10 +8,10 @@
 
 use std::fmt::Write;
 
-use super::model_description::{causality, variability};
+use super::model_description::{causality, variability, CAPABILITIES, MODEL_IDENTIFIER};
 use crate::fmi::logging::LogCategory;
 use crate::fmi::units::Unit;
-use crate::fmi::variables::{self, BaseType, StartValue, Variable, VARIABLES};
+use crate::fmi::variables::{self, BaseType, Binding, Output, StartValue, Variable, STATES, VARIABLES};
 
 /// Inline style sheet: readable tables, monospace names, wide equations scroll instead of wrap.
 const STYLE: &str = "
@@ -28,15 +28,17 @@ pre { background: #f6f6f6; border: 1px solid #ddd; padding: 0.8em; overflow-x: a
 
 /// What the FMU is, in a few sentences (SPEC introduction).
 const OVERVIEW: &[&str] = &[
-    "vehicle.fmu is an FMI 2.0 co-simulation FMU of the vehicle model of the ME-565 \
-     \"Simulation 4\" report: a 2-DoF yaw-plane (bicycle) model and a 3-DoF model with sprung-mass \
-     roll, with linear or load-dependent tires, roll steer and built-in steering maneuvers. It \
-     integrates its own equations between communication points and also reports the closed-form \
-     handling quantities (understeer gradient, characteristic and critical speed, steady-state \
-     yaw-rate gain).",
+    "vehicle.fmu is an FMI 2.0 FMU for Model Exchange and Co-Simulation of the vehicle model of the \
+     ME-565 \"Simulation 4\" report: a 2-DoF yaw-plane (bicycle) model and a 3-DoF model with \
+     sprung-mass roll, with linear or load-dependent tires, roll steer and built-in steering \
+     maneuvers. In Co-Simulation it integrates its own equations between communication points; in \
+     Model Exchange the importer's integrator does, from the state derivatives. It also reports the \
+     closed-form handling quantities (understeer gradient, characteristic and critical speed, \
+     steady-state yaw-rate gain).",
     "The default parameters are the report's vehicle, converted exactly from US customary units \
-     (1 lb = 0.45359237 kg, 1 ft = 0.3048 m, g = 9.80665 m/s²). Co-simulation only: no Model \
-     Exchange, no FMU state get/set.",
+     (1 lb = 0.45359237 kg, 1 ft = 0.3048 m, g = 9.80665 m/s²). One binary serves both interface \
+     types; the FMU state can be saved, restored and serialized, and the directional derivatives \
+     are exact (see Capabilities).",
 ];
 
 /// The conventions (SPEC §1 and §8).
@@ -53,8 +55,8 @@ const CONVENTIONS: &[&str] = &[
     "Tire forces use the report's attack-angle convention (attack angle = −slip angle), so cornering \
      stiffnesses are positive numbers.",
     "Time is the simulation time of the FMI calls; the maneuvers use absolute time. The states start \
-     at zero at the start time (straight running at speed u); psi is not wrapped. The inputs delta \
-     and u are held constant over a communication step.",
+     at zero at the start time (straight running at speed u); psi is not wrapped. In Co-Simulation \
+     the inputs delta and u are held constant over a communication step.",
 ];
 
 /// The equations in brief (SPEC §2–§4).
@@ -158,12 +160,112 @@ const DIAGNOSTICS: &[&str] = &[
 ];
 
 /// The variable tables, one per causality, in this order.
-const CAUSALITY_SECTIONS: [(variables::Causality, &str); 4] = [
+const CAUSALITY_SECTIONS: [(variables::Causality, &str); 5] = [
     (variables::Causality::Input, "Inputs"),
     (variables::Causality::Parameter, "Parameters"),
     (variables::Causality::CalculatedParameter, "Calculated parameters"),
     (variables::Causality::Output, "Outputs"),
+    (variables::Causality::Local, "State derivatives (local, Model Exchange)"),
 ];
+
+/// The right-hand side of each state's equation (SPEC §2), in `STATES` order.
+fn state_equation(state: Output) -> &'static str {
+    match state {
+        Output::V => "v̇ = first row of M⁻¹·(A·[v, r, p, φ]ᵀ + B·δ)",
+        Output::R => "ṙ = second row of M⁻¹·(A·[v, r, p, φ]ᵀ + B·δ)",
+        Output::P => "ṗ = third row of M⁻¹·(A·[v, r, p, φ]ᵀ + B·δ) (0 in 2-DoF)",
+        Output::Phi => "φ̇ = p (0 in 2-DoF)",
+        Output::Psi => "ψ̇ = r",
+        Output::X => "Ẋ = u·cos ψ − v·sin ψ",
+        Output::Y => "Ẏ = u·sin ψ + v·cos ψ",
+        other => panic!("{other:?} is not a continuous state"),
+    }
+}
+
+/// What the Model Exchange section says before its table.
+const MODEL_EXCHANGE: &[&str] = &[
+    "The continuous states are the outputs v, r, p, phi, psi, x, y, in this order in \
+     fmi2GetContinuousStates, fmi2SetContinuousStates and fmi2GetDerivatives (the order of \
+     ModelStructure/Derivatives). Each derivative is a local variable der(…) whose derivative attribute \
+     points at its state. In 2-DoF (roll_dof = false) p and phi stay zero and their derivatives are zero.",
+    "There are no event indicators (numberOfEventIndicators = 0): the maneuvers' kinks (the start and \
+     end of each ramp, the dwell of the sine with dwell) are time events, announced through \
+     nextEventTime of fmi2NewDiscreteStates so that the importer's integrator stops and restarts there.",
+    "“Depends on” is ModelStructure's dependency list: the inputs and states the derivative depends on \
+     at any instant, over every configuration (the directional derivatives are exact for these).",
+];
+
+/// The capability table: model description attribute, its value, what it means. The values come
+/// from [`CAPABILITIES`], which the model description writes too.
+fn capability_rows() -> Vec<[String; 3]> {
+    let c = CAPABILITIES;
+    let row = |attribute: &str, value: String, meaning: &str| [attribute.to_string(), value, meaning.to_string()];
+    let on = |flag: bool| flag.to_string();
+    vec![
+        row(
+            "ModelExchange, CoSimulation",
+            format!("modelIdentifier=\"{MODEL_IDENTIFIER}\""),
+            "Interface types: Model Exchange and Co-Simulation, both from the one binary \
+             binaries/linux64/vehicle.so (fmi2Instantiate with fmi2ModelExchange or fmi2CoSimulation)",
+        ),
+        row(
+            "canGetAndSetFMUstate",
+            on(c.can_get_and_set_fmu_state),
+            "FMU state get/set: fmi2GetFMUstate, fmi2SetFMUstate, fmi2FreeFMUstate, in both interface types; \
+             a saved state holds states, time, inputs, every parameter and the mode, and restoring it \
+             continues bit-identically",
+        ),
+        row(
+            "canSerializeFMUstate",
+            on(c.can_serialize_fmu_state),
+            "FMU state serialization: fmi2SerializedFMUstateSize, fmi2SerializeFMUstate, \
+             fmi2DeSerializeFMUstate (a versioned format with the GUID and a checksum; truncated, foreign \
+             or corrupted bytes are refused with fmi2Error)",
+        ),
+        row(
+            "providesDirectionalDerivative",
+            on(c.provides_directional_derivative),
+            "Directional derivatives: fmi2GetDirectionalDerivative gives exact partial derivatives of the \
+             outputs and state derivatives with respect to the inputs and states of ModelStructure",
+        ),
+        row(
+            "canHandleVariableCommunicationStepSize",
+            on(c.can_handle_variable_communication_step_size),
+            "Co-Simulation: any communication step size, changing from step to step",
+        ),
+        row(
+            "canInterpolateInputs",
+            on(c.can_interpolate_inputs),
+            "Co-Simulation: inputs are held constant over a communication step",
+        ),
+        row(
+            "maxOutputDerivativeOrder",
+            c.max_output_derivative_order.to_string(),
+            "Co-Simulation: no output derivatives (fmi2GetRealOutputDerivatives)",
+        ),
+        row(
+            "numberOfEventIndicators",
+            c.number_of_event_indicators.to_string(),
+            "Model Exchange: no state events; the maneuvers' kinks are time events (nextEventTime)",
+        ),
+        row(
+            "completedIntegratorStepNotNeeded",
+            on(c.completed_integrator_step_not_needed),
+            "Model Exchange: call fmi2CompletedIntegratorStep after every completed integrator step",
+        ),
+        row(
+            "canNotUseMemoryManagementFunctions",
+            on(c.can_not_use_memory_management_functions),
+            "The FMU allocates with Rust's allocator and never calls allocateMemory/freeMemory",
+        ),
+        row(
+            "canBeInstantiatedOnlyOncePerProcess",
+            on(c.can_be_instantiated_only_once_per_process),
+            "Any number of instances per process (no global state)",
+        ),
+        row("needsExecutionTool", on(c.needs_execution_tool), "Self-contained: no external tool"),
+    ]
+}
 
 /// The documentation page.
 pub fn documentation_html() -> String {
@@ -174,6 +276,13 @@ pub fn documentation_html() -> String {
     let _ = writeln!(page, "<style>{STYLE}</style>\n</head>\n<body>");
     let _ = writeln!(page, "<h1>vehicle.fmu {}</h1>", escape_html(version));
     paragraphs(&mut page, OVERVIEW);
+
+    heading(&mut page, "capabilities", "Capabilities");
+    table(
+        &mut page,
+        &["model description attribute", "value", "meaning"],
+        capability_rows().into_iter().map(Vec::from),
+    );
 
     heading(&mut page, "conventions", "Conventions");
     let _ = writeln!(page, "<ul>");
@@ -222,12 +331,49 @@ pub fn documentation_html() -> String {
         );
     }
 
+    heading(&mut page, "model-exchange", "Model Exchange: continuous states and derivatives");
+    paragraphs(&mut page, MODEL_EXCHANGE);
+    table(
+        &mut page,
+        &[
+            "state",
+            "#",
+            "state value reference",
+            "derivative",
+            "derivative value reference",
+            "unit",
+            "equation",
+            "depends on",
+        ],
+        STATES.iter().enumerate().map(|(position, &state)| state_row(position, state)),
+    );
+
     heading(&mut page, "units", "Units");
     let rows = Unit::ALL.iter().map(|&unit| vec![unit.name().into(), unit.quantity().into(), display_units(unit)]);
     table(&mut page, &["unit", "quantity", "display units (display value = factor · value)"], rows);
 
     page.push_str("</body>\n</html>\n");
     page
+}
+
+/// One row of the Model Exchange table: the state, its position in the state vector, its
+/// derivative variable, the derivative's unit, equation and dependencies.
+fn state_row(position: usize, state: Output) -> Vec<String> {
+    let find = |binding: Binding| {
+        VARIABLES.iter().find(|v| v.binding == binding).unwrap_or_else(|| panic!("{binding:?} is not in the table"))
+    };
+    let state_variable = find(Binding::Output(state));
+    let derivative = find(Binding::Derivative(state));
+    vec![
+        state_variable.name.into(),
+        (position + 1).to_string(),
+        state_variable.value_reference.to_string(),
+        derivative.name.into(),
+        derivative.value_reference.to_string(),
+        derivative.unit.map(|unit| unit.name().to_string()).unwrap_or_default(),
+        state_equation(state).into(),
+        variables::dependencies(derivative.binding).join(", "),
+    ]
 }
 
 /// One row of a variable table.
@@ -365,6 +511,49 @@ mod tests {
             let cell = format!("<td class=\"name\">{}</td>", escape_html(variable.name));
             assert!(page.contains(&cell), "{} is not documented", variable.name);
         }
+    }
+
+    #[test]
+    fn model_exchange_section_lists_the_states_in_order_with_their_derivatives() {
+        let page = documentation_html();
+        let start = page.find("<h2 id=\"model-exchange\">").expect("a Model Exchange section");
+        let section = &page[start..start + page[start..].find("</table>").unwrap()];
+        let rows: Vec<&str> = section.lines().filter(|l| l.starts_with("<tr><td")).collect();
+        let expected = ["v", "r", "p", "phi", "psi", "x", "y"];
+        assert_eq!(rows.len(), expected.len());
+        for (position, (row, name)) in rows.iter().zip(expected).enumerate() {
+            let prefix = format!("<tr><td class=\"name\">{name}</td><td>{}</td>", position + 1);
+            assert!(row.starts_with(&prefix), "{row}");
+            assert!(row.contains(&format!("<td>der({name})</td>")), "{row}");
+        }
+        assert!(rows[5].contains("<td>u, v, psi</td>"), "der(x) depends on u, v, psi: {}", rows[5]);
+    }
+
+    #[test]
+    fn capability_table_matches_the_model_description() {
+        let page = documentation_html();
+        let xml = crate::description::model_description::model_description_xml();
+        let rows = capability_rows();
+        for [attribute, value, _] in &rows {
+            assert!(page.contains(&format!("<td class=\"name\">{}</td>", escape_html(attribute))), "{attribute}");
+            if attribute.contains(',') {
+                for element in attribute.split(", ") {
+                    assert!(xml.contains(&format!("<{element} {value}")), "<{element} {value}");
+                }
+            } else {
+                assert!(
+                    xml.contains(&format!(" {attribute}=\"{value}\"")),
+                    "{attribute}=\"{value}\" is not in the XML"
+                );
+            }
+        }
+        let value_of = |attribute: &str| rows.iter().find(|r| r[0] == attribute).map(|r| r[1].as_str());
+        for attribute in ["canGetAndSetFMUstate", "canSerializeFMUstate", "providesDirectionalDerivative"] {
+            assert_eq!(value_of(attribute), Some("true"), "{attribute}");
+        }
+        assert_eq!(value_of("canHandleVariableCommunicationStepSize"), Some("true"));
+        assert_eq!(value_of("numberOfEventIndicators"), Some("0"));
+        assert!(page.contains("time events"), "the kinks are announced as time events");
     }
 
     #[test]

@@ -1,28 +1,30 @@
 //! `modelDescription.xml` (FMI 2.0 §2.2) generated from the variable table.
 //!
 //! The description is built as an [`Fmi2ModelDescription`] and written by fmi-schema, then passed
-//! through four small, explicit post-processing steps for what fmi-schema 0.8 gets wrong or
+//! through three small, explicit post-processing steps for what fmi-schema 0.8 gets wrong or
 //! cannot express (see FMI2-RULES "Known limits of fmi-schema 0.8"), each with its own test:
 //!
-//! 1. `drop_empty_derivatives`: fmi-schema always writes `<Derivatives/>`; the XSD requires at
-//!    least one `<Unknown>` inside it, and a co-simulation-only FMU lists none (§2.2.8).
-//! 2. `order_root_children`: fmi-schema writes `LogCategories` and `DefaultExperiment` before
+//! 1. `order_root_children`: fmi-schema writes `LogCategories` and `DefaultExperiment` before
 //!    `UnitDefinitions` and `TypeDefinitions`; the XSD sequence of `fmiModelDescription` (§2.2.1)
 //!    puts them after (fmpy validate: "Element 'UnitDefinitions': This element is not expected").
-//! 3. `mark_empty_dependencies`: fmi-schema omits `dependencies` when the list is empty, which
+//! 2. `mark_empty_dependencies`: fmi-schema omits `dependencies` when the list is empty, which
 //!    §2.2.8 reads as "depends on all knowns"; every list here is explicit, so an empty one is
 //!    written as `dependencies=""` ("depends on none").
-//! 4. `indent`: one element per line, so that diffs of the checked-in file are readable.
+//! 3. `indent`: one element per line, so that diffs of the checked-in file are readable.
+//!
+//! fmi-schema also writes `<Derivatives/>` and `<InitialUnknowns/>` when they are empty, which the
+//! XSD forbids; both lists are never empty here (the FMU declares Model Exchange with seven
+//! states), which `model_structure_lists_are_never_empty` checks instead of a post-processing step.
 //!
 //! The output is deterministic (no `generationDateAndTime`), and the GUID is a name-based UUID of
 //! the text written with an empty GUID, so that the checked-in file can be compared with what the
 //! table generates (FMI2-RULES "GUID and freshness").
 
 use fmi_schema::fmi2::{
-    BaseUnit, Boolean, Category, Causality, CoSimulation, DefaultExperiment, DisplayUnit, Fmi2ModelDescription,
-    Fmi2Unit, Fmi2VariableDependency, Initial, InitialUnknowns, Integer, IntegerAttributes, LogCategories,
-    ModelStructure, ModelVariables, Outputs, Real, RealAttributes, ScalarVariable, ScalarVariableElement, SimpleType,
-    SimpleTypeElement, TypeDefinitions, UnitDefinitions, Variability,
+    BaseUnit, Boolean, Category, Causality, CoSimulation, DefaultExperiment, Derivatives, DisplayUnit,
+    Fmi2ModelDescription, Fmi2Unit, Fmi2VariableDependency, Initial, InitialUnknowns, Integer, IntegerAttributes,
+    LogCategories, ModelExchange, ModelStructure, ModelVariables, Outputs, Real, RealAttributes, ScalarVariable,
+    ScalarVariableElement, SimpleType, SimpleTypeElement, TypeDefinitions, UnitDefinitions, Variability,
 };
 use fmi_schema::traits::FmiModelDescription;
 use uuid::Uuid;
@@ -39,6 +41,50 @@ pub const STALE_MESSAGE: &str = "modelDescription.xml is stale: run cargo xtask 
 
 /// The XML declaration: FMI 2.0 §2.2 requires UTF-8.
 const XML_DECLARATION: &str = r#"<?xml version="1.0" encoding="UTF-8"?>"#;
+
+/// The capabilities the FMU declares (FMI 2.0 §3.3.1 ModelExchange, §4.3.1 CoSimulation): the
+/// flags both interface types share, then the interface-specific ones. The documentation's
+/// capability table is generated from the same constant.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Capabilities {
+    /// fmi2GetFMUstate, fmi2SetFMUstate, fmi2FreeFMUstate.
+    pub can_get_and_set_fmu_state: bool,
+    /// fmi2SerializedFMUstateSize, fmi2SerializeFMUstate, fmi2DeSerializeFMUstate.
+    pub can_serialize_fmu_state: bool,
+    /// fmi2GetDirectionalDerivative.
+    pub provides_directional_derivative: bool,
+    /// Rust allocates with its own allocator: the memory callbacks are not used (FMI2-RULES 12).
+    pub can_not_use_memory_management_functions: bool,
+    /// No global mutable state: any number of instances per process.
+    pub can_be_instantiated_only_once_per_process: bool,
+    /// The binary is self-contained.
+    pub needs_execution_tool: bool,
+    /// Model Exchange: fmi2CompletedIntegratorStep must be called.
+    pub completed_integrator_step_not_needed: bool,
+    /// Co-Simulation: fmi2DoStep accepts any communication step size.
+    pub can_handle_variable_communication_step_size: bool,
+    /// Co-Simulation: inputs are held over a step, not interpolated.
+    pub can_interpolate_inputs: bool,
+    /// Co-Simulation: no output derivatives (fmi2GetRealOutputDerivatives).
+    pub max_output_derivative_order: u32,
+    /// Model Exchange: no state events; the maneuvers' kinks are time events (nextEventTime).
+    pub number_of_event_indicators: u32,
+}
+
+/// What this FMU offers.
+pub const CAPABILITIES: Capabilities = Capabilities {
+    can_get_and_set_fmu_state: true,
+    can_serialize_fmu_state: true,
+    provides_directional_derivative: true,
+    can_not_use_memory_management_functions: true,
+    can_be_instantiated_only_once_per_process: false,
+    needs_execution_tool: false,
+    completed_integrator_step_not_needed: false,
+    can_handle_variable_communication_step_size: true,
+    can_interpolate_inputs: false,
+    max_output_derivative_order: 0,
+    number_of_event_indicators: 0,
+};
 
 /// Two spaces per nesting level in the written file.
 const INDENT: &str = "  ";
@@ -73,7 +119,7 @@ pub fn guid_of(xml_with_empty_guid: &str) -> String {
 /// Serializes with fmi-schema and applies the post-processing steps of the module docs.
 fn render(description: &Fmi2ModelDescription) -> String {
     let compact = description.serialize().expect("fmi-schema serializes a description built in memory");
-    let tags = order_root_children(drop_empty_derivatives(split_tags(&compact)));
+    let tags = order_root_children(split_tags(&compact));
     let tags: Vec<String> = tags.iter().map(|tag| mark_empty_dependencies(tag)).collect();
     format!("{XML_DECLARATION}\n{}", indent(&tags))
 }
@@ -90,6 +136,8 @@ fn description(guid: String) -> Fmi2ModelDescription {
         license: Some(env!("CARGO_PKG_LICENSE").into()),
         generation_tool: Some("vehicle-codegen".into()),
         variable_naming_convention: Some("flat".into()),
+        number_of_event_indicators: Some(CAPABILITIES.number_of_event_indicators),
+        model_exchange: Some(model_exchange()),
         co_simulation: Some(co_simulation()),
         log_categories: Some(LogCategories {
             categories: LogCategory::ALL
@@ -116,21 +164,38 @@ fn description(guid: String) -> Fmi2ModelDescription {
     }
 }
 
-/// The co-simulation capabilities (FMI 2.0 §4.3.1). State get/set is not offered, and the memory
-/// callbacks are not used because Rust allocates with its own allocator.
+/// The Model Exchange capabilities (FMI 2.0 §3.3.1), from [`CAPABILITIES`]; the same binary
+/// (`modelIdentifier` [`MODEL_IDENTIFIER`]) serves both interface types.
+fn model_exchange() -> ModelExchange {
+    let c = CAPABILITIES;
+    ModelExchange {
+        model_identifier: MODEL_IDENTIFIER.into(),
+        needs_execution_tool: Some(c.needs_execution_tool),
+        completed_integrator_step_not_needed: Some(c.completed_integrator_step_not_needed),
+        can_be_instantiated_only_once_per_process: Some(c.can_be_instantiated_only_once_per_process),
+        can_not_use_memory_management_functions: Some(c.can_not_use_memory_management_functions),
+        can_get_and_set_fmu_state: Some(c.can_get_and_set_fmu_state),
+        can_serialize_fmu_state: Some(c.can_serialize_fmu_state),
+        provides_directional_derivative: Some(c.provides_directional_derivative),
+        source_files: None,
+    }
+}
+
+/// The Co-Simulation capabilities (FMI 2.0 §4.3.1), from [`CAPABILITIES`].
 fn co_simulation() -> CoSimulation {
+    let c = CAPABILITIES;
     CoSimulation {
         model_identifier: MODEL_IDENTIFIER.into(),
-        needs_execution_tool: Some(false),
-        can_handle_variable_communication_step_size: Some(true),
-        can_interpolate_inputs: Some(false),
-        max_output_derivative_order: Some(0),
+        needs_execution_tool: Some(c.needs_execution_tool),
+        can_handle_variable_communication_step_size: Some(c.can_handle_variable_communication_step_size),
+        can_interpolate_inputs: Some(c.can_interpolate_inputs),
+        max_output_derivative_order: Some(c.max_output_derivative_order),
         can_run_asynchronuously: None,
-        can_be_instantiated_only_once_per_process: Some(false),
-        can_not_use_memory_management_functions: Some(true),
-        can_get_and_set_fmu_state: Some(false),
-        can_serialize_fmu_state: Some(false),
-        provides_directional_derivative: Some(false),
+        can_be_instantiated_only_once_per_process: Some(c.can_be_instantiated_only_once_per_process),
+        can_not_use_memory_management_functions: Some(c.can_not_use_memory_management_functions),
+        can_get_and_set_fmu_state: Some(c.can_get_and_set_fmu_state),
+        can_serialize_fmu_state: Some(c.can_serialize_fmu_state),
+        provides_directional_derivative: Some(c.provides_directional_derivative),
         source_files: None,
     }
 }
@@ -205,7 +270,8 @@ fn integer_type_name(binding: Binding) -> Option<&'static str> {
 
 /// One `<ScalarVariable>` (FMI 2.0 §2.2.7). `variability` is always written; parameters are
 /// `initial="exact"` with a start, inputs have a start but no `initial`, and calculated
-/// parameters and outputs are `initial="calculated"` without a start.
+/// parameters, outputs and the state derivatives (local) are `initial="calculated"` without a
+/// start.
 fn scalar_variable(variable: &Variable) -> ScalarVariable {
     let initial = match variable.binding.causality() {
         variables::Causality::Input => None,
@@ -245,7 +311,8 @@ pub(super) fn variability(binding: Binding) -> Variability {
     }
 }
 
-/// The typed child of a `<ScalarVariable>`: its declared type and start value.
+/// The typed child of a `<ScalarVariable>`: its declared type, start value and, for a state
+/// derivative, `derivative` = the index of its state (FMI 2.0 §2.2.7).
 fn variable_element(variable: &Variable) -> ScalarVariableElement {
     let start = variable.binding.start();
     match variable.binding.base_type() {
@@ -255,6 +322,10 @@ fn variable_element(variable: &Variable) -> ScalarVariableElement {
                 StartValue::Real(value) => value,
                 other => mismatched_start(variable, other),
             }),
+            derivative: match variable.binding {
+                Binding::Derivative(state) => Some(state_index(state)),
+                _ => None,
+            },
             ..Default::default()
         }),
         BaseType::Integer => ScalarVariableElement::Integer(Integer {
@@ -286,12 +357,24 @@ fn index_where(matches: impl Fn(&Variable) -> bool) -> u32 {
     u32::try_from(position + 1).expect("the table has fewer than 2^32 variables")
 }
 
-/// `<ModelStructure>` (FMI 2.0 §2.2.8): the outputs with their direct feedthrough, and the
-/// initial unknowns, exactly the outputs and calculated parameters (co-simulation only, so there
-/// are no derivatives), with what each depends on at initialization.
+/// The index of the output bound to a continuous state.
+fn state_index(state: variables::Output) -> u32 {
+    assert!(variables::STATES.contains(&state), "{state:?} is not a continuous state");
+    index_where(|v| v.binding == Binding::Output(state))
+}
+
+/// `<ModelStructure>` (FMI 2.0 §2.2.8):
+/// - `Outputs`: every output, with the inputs and states it depends on ([`variables::dependencies`]);
+/// - `Derivatives`: the state derivatives in [`variables::STATES`] order (the order of the
+///   continuous-state vector of fmi2GetContinuousStates/fmi2GetDerivatives), with the same;
+/// - `InitialUnknowns`: exactly the outputs, the calculated parameters and the state derivatives
+///   (FMI2-RULES 12; the states are outputs, so they are in already), in index order, with what
+///   each depends on at initialization ([`variables::initial_dependencies`]).
 fn model_structure() -> ModelStructure {
-    let unknown = |variable: &Variable, mut dependencies: Vec<u32>| {
+    let unknown = |variable: &Variable, known_names: Vec<&'static str>| {
+        let mut dependencies: Vec<u32> = known_names.iter().map(|&name| index_where(|k| k.name == name)).collect();
         dependencies.sort_unstable();
+        dependencies.dedup();
         Fmi2VariableDependency {
             index: index_where(|v| v.name == variable.name),
             dependencies,
@@ -300,30 +383,28 @@ fn model_structure() -> ModelStructure {
     };
     let outputs = VARIABLES
         .iter()
-        .filter_map(|v| match v.binding {
-            Binding::Output(output) => Some(unknown(
-                v,
-                output
-                    .direct_inputs()
-                    .iter()
-                    .map(|&input| index_where(|k| k.binding == Binding::Input(input)))
-                    .collect(),
-            )),
-            _ => None,
+        .filter(|v| matches!(v.binding, Binding::Output(_)))
+        .map(|v| unknown(v, variables::dependencies(v.binding)))
+        .collect();
+    let derivatives = variables::STATES
+        .iter()
+        .map(|&state| {
+            let derivative = VARIABLES
+                .iter()
+                .find(|v| v.binding == Binding::Derivative(state))
+                .unwrap_or_else(|| panic!("the state {state:?} has no derivative variable"));
+            unknown(derivative, variables::dependencies(derivative.binding))
         })
         .collect();
     let initial_unknowns = VARIABLES
         .iter()
-        .filter(|v| matches!(v.binding, Binding::Output(_) | Binding::Calculated(_)))
-        .map(|v| {
-            let known_names = variables::initial_dependencies(v.binding);
-            unknown(v, known_names.iter().map(|&name| index_where(|k| k.name == name)).collect())
-        })
+        .filter(|v| matches!(v.binding, Binding::Output(_) | Binding::Calculated(_) | Binding::Derivative(_)))
+        .map(|v| unknown(v, variables::initial_dependencies(v.binding)))
         .collect();
     ModelStructure {
         outputs: Outputs { unknowns: outputs },
+        derivatives: Derivatives { unknowns: derivatives },
         initial_unknowns: InitialUnknowns { unknowns: initial_unknowns },
-        ..Default::default()
     }
 }
 
@@ -342,13 +423,7 @@ fn split_tags(compact: &str) -> Vec<&str> {
     tags
 }
 
-/// Post-processing step 1: removes the empty `<Derivatives/>` fmi-schema writes for a description
-/// without derivatives; the XSD does not allow it empty (FMI 2.0 §2.2.8).
-fn drop_empty_derivatives(tags: Vec<&str>) -> Vec<&str> {
-    tags.into_iter().filter(|tag| *tag != "<Derivatives/>").collect()
-}
-
-/// Post-processing step 2: sorts the root element's children (each a whole subtree of tags) into
+/// Post-processing step 1: sorts the root element's children (each a whole subtree of tags) into
 /// [`ROOT_CHILD_ORDER`], keeping the order of equal names.
 fn order_root_children(tags: Vec<&str>) -> Vec<&str> {
     let [root_open, children @ .., root_close] = tags.as_slice() else {
@@ -374,7 +449,7 @@ fn order_root_children(tags: Vec<&str>) -> Vec<&str> {
     std::iter::once(*root_open).chain(subtrees.concat()).chain(std::iter::once(*root_close)).collect()
 }
 
-/// Post-processing step 3: writes `dependencies=""` on an `<Unknown>` that fmi-schema wrote
+/// Post-processing step 2: writes `dependencies=""` on an `<Unknown>` that fmi-schema wrote
 /// without it. Every dependency list of [`model_structure`] is explicit, so an empty one means
 /// "depends on none", while a missing attribute means "depends on all knowns" (FMI 2.0 §2.2.8).
 fn mark_empty_dependencies(tag: &str) -> String {
@@ -386,7 +461,7 @@ fn mark_empty_dependencies(tag: &str) -> String {
     }
 }
 
-/// Post-processing step 4: one tag per line, indented by nesting depth, with a final newline.
+/// Post-processing step 3: one tag per line, indented by nesting depth, with a final newline.
 fn indent(tags: &[String]) -> String {
     let mut out = String::new();
     let mut depth = 0_usize;
@@ -439,7 +514,7 @@ mod tests {
     use std::collections::HashSet;
     use std::str::FromStr;
 
-    use fmi_schema::fmi2::{Causality, Fmi2ModelDescription, ScalarVariableElement};
+    use fmi_schema::fmi2::{Causality, Fmi2ModelDescription, ScalarVariable, ScalarVariableElement, Variability};
 
     use super::*;
 
@@ -487,7 +562,7 @@ mod tests {
         let md = parsed();
         assert_eq!(md.fmi_version, "2.0");
         assert_eq!(md.generation_date_and_time, None);
-        assert!(md.model_exchange.is_none());
+        assert_eq!(md.model_exchange.as_ref().unwrap().model_identifier, MODEL_IDENTIFIER);
         assert_eq!(md.co_simulation.as_ref().unwrap().model_identifier, MODEL_IDENTIFIER);
         assert_eq!(md.num_variables(), VARIABLES.len());
         for (written, variable) in md.model_variables.variables.iter().zip(VARIABLES) {
@@ -550,74 +625,274 @@ mod tests {
         }
     }
 
-    #[test]
-    fn model_structure_indices_point_at_outputs_and_calculated_parameters() {
-        let md = parsed();
-        let variables = &md.model_variables.variables;
-        let causality_at = |index: u32| &variables[index as usize - 1].causality;
-        let outputs: Vec<u32> = md.model_structure.outputs.unknowns.iter().map(|u| u.index).collect();
-        let expected_outputs: Vec<u32> =
-            (1..).zip(variables).filter(|(_, v)| v.causality == Causality::Output).map(|(i, _)| i).collect();
-        assert_eq!(outputs, expected_outputs);
-        for unknown in &md.model_structure.outputs.unknowns {
-            for &known in &unknown.dependencies {
-                assert_eq!(causality_at(known), &Causality::Input, "output {} depends on a non-input", unknown.index);
-            }
+    /// The 1-based indices of the written variables that match.
+    fn indices_where(md: &Fmi2ModelDescription, matches: impl Fn(&ScalarVariable) -> bool) -> Vec<u32> {
+        (1..).zip(&md.model_variables.variables).filter(|(_, v)| matches(v)).map(|(i, _)| i).collect()
+    }
+
+    /// The `derivative` attribute of a written variable.
+    fn derivative_of(variable: &ScalarVariable) -> Option<u32> {
+        match &variable.elem {
+            ScalarVariableElement::Real(real) => real.derivative,
+            _ => None,
         }
-        let initial: Vec<u32> = md.model_structure.initial_unknowns.unknowns.iter().map(|u| u.index).collect();
-        let expected_initial: Vec<u32> = (1..)
-            .zip(variables)
-            .filter(|(_, v)| matches!(v.causality, Causality::Output | Causality::CalculatedParameter))
-            .map(|(i, _)| i)
-            .collect();
-        assert_eq!(
-            initial, expected_initial,
-            "InitialUnknowns: exactly outputs + calculated parameters, in index order"
-        );
-        for unknown in &md.model_structure.initial_unknowns.unknowns {
-            assert!(unknown.dependencies.windows(2).all(|w| w[0] < w[1]), "{}: sorted, no duplicates", unknown.index);
-            for &known in &unknown.dependencies {
-                assert!(matches!(causality_at(known), Causality::Input | Causality::Parameter), "{}", unknown.index);
-            }
-        }
-        assert!(md.model_structure.derivatives.unknowns.is_empty());
+    }
+
+    /// The names of the variables at `indices`.
+    fn names_at<'a>(md: &'a Fmi2ModelDescription, indices: &[u32]) -> Vec<&'a str> {
+        indices.iter().map(|&i| md.model_variables.variables[i as usize - 1].name.as_str()).collect()
     }
 
     #[test]
-    fn every_unknown_writes_its_dependencies_and_no_derivatives_element() {
+    fn both_interface_types_declare_the_capabilities() {
+        let md = parsed();
+        assert_eq!(md.number_of_event_indicators, Some(0));
+        let me = md.model_exchange.as_ref().expect("<ModelExchange> is declared");
+        let cs = md.co_simulation.as_ref().expect("<CoSimulation> is declared");
+        for (interface, identifier, flags) in [
+            (
+                "ModelExchange",
+                &me.model_identifier,
+                [
+                    me.can_get_and_set_fmu_state,
+                    me.can_serialize_fmu_state,
+                    me.provides_directional_derivative,
+                    me.can_not_use_memory_management_functions,
+                    me.can_be_instantiated_only_once_per_process,
+                    me.needs_execution_tool,
+                ],
+            ),
+            (
+                "CoSimulation",
+                &cs.model_identifier,
+                [
+                    cs.can_get_and_set_fmu_state,
+                    cs.can_serialize_fmu_state,
+                    cs.provides_directional_derivative,
+                    cs.can_not_use_memory_management_functions,
+                    cs.can_be_instantiated_only_once_per_process,
+                    cs.needs_execution_tool,
+                ],
+            ),
+        ] {
+            assert_eq!(identifier, "vehicle", "{interface}");
+            assert_eq!(
+                flags,
+                [Some(true), Some(true), Some(true), Some(true), Some(false), Some(false)],
+                "{interface}"
+            );
+        }
+        assert_eq!(me.completed_integrator_step_not_needed, Some(false));
+        assert_eq!(cs.can_handle_variable_communication_step_size, Some(true));
+        assert_eq!(cs.can_interpolate_inputs, Some(false));
+        assert_eq!(cs.max_output_derivative_order, Some(0));
+
+        // As written: the attributes are on the elements (not only in the parsed structure).
         let xml = model_description_xml();
-        assert!(!xml.contains("<Derivatives"), "co-simulation only: no <Derivatives> (empty is invalid)");
+        let element = |name: &str| xml.lines().map(str::trim).find(|l| l.starts_with(&format!("<{name} "))).unwrap();
+        for name in ["ModelExchange", "CoSimulation"] {
+            for attribute in [
+                r#"modelIdentifier="vehicle""#,
+                r#"canGetAndSetFMUstate="true""#,
+                r#"canSerializeFMUstate="true""#,
+                r#"providesDirectionalDerivative="true""#,
+                r#"canNotUseMemoryManagementFunctions="true""#,
+                r#"canBeInstantiatedOnlyOncePerProcess="false""#,
+                r#"needsExecutionTool="false""#,
+            ] {
+                assert!(element(name).contains(attribute), "<{name}> lacks {attribute}");
+            }
+        }
+        assert!(element("ModelExchange").contains(r#"completedIntegratorStepNotNeeded="false""#));
+        assert!(element("fmiModelDescription").contains(r#"numberOfEventIndicators="0""#));
+    }
+
+    #[test]
+    fn derivative_variables_point_at_the_states_in_states_order() {
+        let md = parsed();
+        let variables = &md.model_variables.variables;
+        let state_indices: Vec<u32> = variables::STATES
+            .iter()
+            .map(|&state| {
+                let name = VARIABLES.iter().find(|v| v.binding == Binding::Output(state)).unwrap().name;
+                indices_where(&md, |v| v.name == name)[0]
+            })
+            .collect();
+        assert_eq!(names_at(&md, &state_indices), ["v", "r", "p", "phi", "psi", "x", "y"]);
+
+        // Every variable with a `derivative` attribute, in ModelVariables order.
+        let with_derivative = indices_where(&md, |v| derivative_of(v).is_some());
+        assert_eq!(with_derivative.len(), variables::STATES.len());
+        let derivatives: Vec<u32> = md.model_structure.derivatives.unknowns.iter().map(|u| u.index).collect();
+        assert_eq!(derivatives, with_derivative, "Derivatives lists exactly the der(...) variables");
+        for (&index, &state_index) in derivatives.iter().zip(&state_indices) {
+            let derivative = &variables[index as usize - 1];
+            let state = &variables[state_index as usize - 1];
+            assert_eq!(
+                derivative_of(derivative),
+                Some(state_index),
+                "{}: derivative of the i-th state",
+                derivative.name
+            );
+            assert_eq!(derivative.name, format!("der({})", state.name));
+            assert_eq!(derivative.causality, Causality::Local, "{}", derivative.name);
+            assert_eq!(derivative.variability, Some(Variability::Continuous), "{}", derivative.name);
+            assert_eq!(derivative.initial, Some(Initial::Calculated), "{}", derivative.name);
+            assert_eq!(state.causality, Causality::Output, "{}", state.name);
+            assert_eq!(state.variability, Some(Variability::Continuous), "{}", state.name);
+            let ScalarVariableElement::Real(real) = &derivative.elem else { panic!("{}: not Real", derivative.name) };
+            assert_eq!(real.start, None, "{}: calculated, no start", derivative.name);
+            let unit = VARIABLES[index as usize - 1].unit.expect("a derivative has a unit");
+            assert_eq!(real.declared_type.as_deref(), Some(unit.quantity()), "{}", derivative.name);
+        }
+        let types = &md.type_definitions.as_ref().unwrap().types;
+        let unit_of = |index: u32| {
+            let ScalarVariableElement::Real(real) = &variables[index as usize - 1].elem else { unreachable!() };
+            let declared = real.declared_type.as_deref().unwrap();
+            match &types.iter().find(|t| t.name == declared).unwrap().elem {
+                SimpleTypeElement::Real(attributes) => attributes.unit.clone().unwrap(),
+                other => panic!("{other:?}"),
+            }
+        };
+        let units: Vec<(String, String)> =
+            state_indices.iter().zip(&derivatives).map(|(&s, &d)| (unit_of(s), unit_of(d))).collect();
+        let expected = [
+            ("m/s", "m/s2"),
+            ("rad/s", "rad/s2"),
+            ("rad/s", "rad/s2"),
+            ("rad", "rad/s"),
+            ("rad", "rad/s"),
+            ("m", "m/s"),
+            ("m", "m/s"),
+        ];
+        assert_eq!(units, expected.map(|(s, d)| (s.to_string(), d.to_string())), "state and derivative units");
+    }
+
+    #[test]
+    fn outputs_and_derivatives_depend_only_on_inputs_and_states() {
+        let md = parsed();
+        let variables = &md.model_variables.variables;
+        let states: HashSet<u32> = variables.iter().filter_map(derivative_of).collect();
+        assert_eq!(states.len(), variables::STATES.len());
+        let inputs: HashSet<u32> = indices_where(&md, |v| v.causality == Causality::Input).into_iter().collect();
+        assert_eq!(inputs.len(), 2);
+
+        let outputs: Vec<u32> = md.model_structure.outputs.unknowns.iter().map(|u| u.index).collect();
+        assert_eq!(outputs, indices_where(&md, |v| v.causality == Causality::Output), "every output, in index order");
+        let structure = &md.model_structure;
+        for (list, unknowns) in
+            [("Outputs", &structure.outputs.unknowns), ("Derivatives", &structure.derivatives.unknowns)]
+        {
+            for unknown in unknowns {
+                let name = &variables[unknown.index as usize - 1].name;
+                assert!(unknown.dependencies.windows(2).all(|w| w[0] < w[1]), "{list} {name}: sorted, no duplicates");
+                for known in &unknown.dependencies {
+                    assert!(
+                        inputs.contains(known) || states.contains(known),
+                        "{list} {name} depends on {}, neither an input nor a state",
+                        variables[*known as usize - 1].name
+                    );
+                }
+                let table = by_name(name);
+                assert_eq!(
+                    names_at(&md, &unknown.dependencies),
+                    variables::dependencies(table.binding),
+                    "{list} {name}"
+                );
+            }
+        }
+
+        // Spot checks against the equations (SPEC §2), so that a wrong table fails here too.
+        let dependencies_of = |unknowns: &[Fmi2VariableDependency], name: &str| {
+            let index = indices_where(&md, |v| v.name == name)[0];
+            let unknown = unknowns.iter().find(|u| u.index == index).unwrap_or_else(|| panic!("{name} is not listed"));
+            names_at(&md, &unknown.dependencies)
+        };
+        let outputs = &structure.outputs.unknowns;
+        let derivatives = &structure.derivatives.unknowns;
+        assert_eq!(dependencies_of(outputs, "v"), ["v"], "a state output depends on its state");
+        assert_eq!(dependencies_of(outputs, "psi"), ["psi"]);
+        assert_eq!(dependencies_of(outputs, "a_y"), ["delta", "u", "v", "r", "p", "phi"]);
+        assert_eq!(dependencies_of(outputs, "beta"), ["u", "v"]);
+        assert_eq!(dependencies_of(outputs, "yaw_gain_ss"), ["u"]);
+        assert_eq!(dependencies_of(derivatives, "der(v)"), ["delta", "u", "v", "r", "p", "phi"]);
+        assert_eq!(dependencies_of(derivatives, "der(phi)"), ["p"], "phi' = p");
+        assert_eq!(dependencies_of(derivatives, "der(psi)"), ["r"], "psi' = r");
+        assert_eq!(dependencies_of(derivatives, "der(x)"), ["u", "v", "psi"], "X' = u cos psi - v sin psi");
+        assert_eq!(dependencies_of(derivatives, "der(y)"), ["u", "v", "psi"], "Y' = u sin psi + v cos psi");
+    }
+
+    /// The variable-table row of a written name.
+    fn by_name(name: &str) -> &'static Variable {
+        variables::by_name(name).unwrap_or_else(|| panic!("{name} is not in the table"))
+    }
+
+    #[test]
+    fn initial_unknowns_are_outputs_calculated_parameters_and_derivatives() {
+        let md = parsed();
+        let variables = &md.model_variables.variables;
+        let initial: Vec<u32> = md.model_structure.initial_unknowns.unknowns.iter().map(|u| u.index).collect();
+        let derivatives: HashSet<u32> = md.model_structure.derivatives.unknowns.iter().map(|u| u.index).collect();
+        let expected: Vec<u32> = (1..)
+            .zip(variables)
+            .filter(|(i, v)| {
+                matches!(v.causality, Causality::Output | Causality::CalculatedParameter) || derivatives.contains(i)
+            })
+            .map(|(i, _)| i)
+            .collect();
+        assert_eq!(expected.len(), 23 + 4 + 7, "outputs + calculated parameters + derivatives");
+        assert_eq!(
+            initial, expected,
+            "InitialUnknowns: exactly outputs + calculated parameters + derivatives, in index order"
+        );
+        for unknown in &md.model_structure.initial_unknowns.unknowns {
+            let name = &variables[unknown.index as usize - 1].name;
+            assert!(unknown.dependencies.windows(2).all(|w| w[0] < w[1]), "{name}: sorted, no duplicates");
+            for &known in &unknown.dependencies {
+                let known = &variables[known as usize - 1];
+                assert!(matches!(known.causality, Causality::Input | Causality::Parameter), "{name}: {}", known.name);
+            }
+            assert_eq!(names_at(&md, &unknown.dependencies), variables::initial_dependencies(by_name(name).binding));
+        }
+    }
+
+    #[test]
+    fn model_structure_lists_are_never_empty() {
+        // fmi-schema writes empty lists as <Outputs/>, <Derivatives/>, <InitialUnknowns/>, which
+        // the XSD forbids; this description must not have any.
+        let xml = model_description_xml();
+        for list in ["Outputs", "Derivatives", "InitialUnknowns"] {
+            assert!(!xml.contains(&format!("<{list}/>")), "empty <{list}/>");
+            assert!(!unknown_lines(&xml, list).is_empty(), "{list}");
+        }
+    }
+
+    #[test]
+    fn every_unknown_writes_its_dependencies() {
+        let xml = model_description_xml();
         let v_index = index_where(|v| v.name == "v");
-        let v_unknown = format!(r#"<Unknown index="{v_index}" dependencies=""/>"#);
-        assert!(unknown_lines(&xml, "Outputs").contains(&v_unknown.as_str()), "v has no direct feedthrough");
-        assert!(unknown_lines(&xml, "InitialUnknowns").contains(&v_unknown.as_str()), "v starts at zero");
-        for list in ["Outputs", "InitialUnknowns"] {
+        let v_output = format!(r#"<Unknown index="{v_index}" dependencies="{v_index}"/>"#);
+        assert!(unknown_lines(&xml, "Outputs").contains(&v_output.as_str()), "the state output v depends on v");
+        let v_initial = format!(r#"<Unknown index="{v_index}" dependencies=""/>"#);
+        assert!(unknown_lines(&xml, "InitialUnknowns").contains(&v_initial.as_str()), "v starts at zero");
+        let der_phi = index_where(|v| v.name == "der(phi)");
+        let der_phi_initial = format!(r#"<Unknown index="{der_phi}" dependencies=""/>"#);
+        assert!(unknown_lines(&xml, "InitialUnknowns").contains(&der_phi_initial.as_str()), "phi' = p = 0 at start");
+        for list in ["Outputs", "Derivatives", "InitialUnknowns"] {
             for line in unknown_lines(&xml, list) {
                 assert!(line.contains(" dependencies=\""), "{list}: {line} would mean 'depends on all'");
             }
         }
         let a_y = index_where(|v| v.name == "a_y");
-        assert!(unknown_lines(&xml, "Outputs")
-            .contains(&format!(r#"<Unknown index="{a_y}" dependencies="1 2"/>"#).as_str()));
+        let knowns = ["delta", "u", "v", "r", "p", "phi"].map(|name| index_where(|v| v.name == name).to_string());
+        let a_y_output = format!(r#"<Unknown index="{a_y}" dependencies="{}"/>"#, knowns.join(" "));
+        assert!(unknown_lines(&xml, "Outputs").contains(&a_y_output.as_str()), "{a_y_output}");
     }
 
     #[test]
     fn split_tags_keeps_every_tag_and_rejects_text() {
         assert_eq!(split_tags(r#"<a x="&lt;"><b/></a>"#), vec![r#"<a x="&lt;">"#, "<b/>", "</a>"]);
         assert!(std::panic::catch_unwind(|| split_tags("<a>text</a>")).is_err());
-    }
-
-    #[test]
-    fn drop_empty_derivatives_removes_only_the_empty_element() {
-        let tags = vec![
-            "<ModelStructure>",
-            "<Outputs>",
-            "<Unknown index=\"1\"/>",
-            "</Outputs>",
-            "<Derivatives/>",
-            "</ModelStructure>",
-        ];
-        assert_eq!(drop_empty_derivatives(tags.clone()), [&tags[..4], &tags[5..]].concat());
     }
 
     #[test]
@@ -654,7 +929,8 @@ mod tests {
             .collect();
         let expected: Vec<&str> = ROOT_CHILD_ORDER.into_iter().filter(|name| root_children.contains(name)).collect();
         assert_eq!(root_children, expected);
-        assert_eq!(root_children.len(), 7, "{root_children:?}");
+        assert_eq!(root_children.len(), 8, "{root_children:?}");
+        assert_eq!(&root_children[..2], ["ModelExchange", "CoSimulation"]);
     }
 
     #[test]

@@ -467,14 +467,24 @@ fn not_offered(capability: &str) -> FmiResult {
 #[no_mangle]
 pub extern "C" fn fmi2GetDirectionalDerivative(
     c: fmi2Component,
-    _vUnknown_ref: *const fmi2ValueReference,
-    _nUnknown: usize,
-    _vKnown_ref: *const fmi2ValueReference,
-    _nKnown: usize,
-    _dvKnown: *const fmi2Real,
-    _dvUnknown: *mut fmi2Real,
+    vUnknown_ref: *const fmi2ValueReference,
+    nUnknown: usize,
+    vKnown_ref: *const fmi2ValueReference,
+    nKnown: usize,
+    dvKnown: *const fmi2Real,
+    dvUnknown: *mut fmi2Real,
 ) -> fmi2Status {
-    with_instance(c, "fmi2GetDirectionalDerivative", |_| not_offered("providesDirectionalDerivative"))
+    with_instance(c, "fmi2GetDirectionalDerivative", |instance| {
+        let (unknowns, knowns, dv_known, dv_unknown) = unsafe {
+            (
+                slice(vUnknown_ref, nUnknown, "vUnknown_ref[]")?,
+                slice(vKnown_ref, nKnown, "vKnown_ref[]")?,
+                slice(dvKnown, nKnown, "dvKnown[]")?,
+                slice_mut(dvUnknown, nUnknown, "dvUnknown[]")?,
+            )
+        };
+        instance.get_directional_derivative(unknowns, knowns, dv_known, dv_unknown)
+    })
 }
 const _: fmi2GetDirectionalDerivativeTYPE = Some(fmi2GetDirectionalDerivative);
 

@@ -4,6 +4,7 @@
 
 use std::path::PathBuf;
 
+use crate::model::jacobian;
 use crate::model::outputs::{Diagnostics, Outputs};
 use crate::model::parameters::{LoadTransfer, ManeuverKind, Parameters};
 use crate::model::simulation::{Inputs, Simulation, StepError};
@@ -745,6 +746,36 @@ impl Instance {
         Ok(())
     }
 
+    /// fmi2GetDirectionalDerivative: dv_unknown = J·dv_known, with J the exact partial derivatives
+    /// of outputs and state derivatives (unknowns) with respect to inputs and states (knowns).
+    pub fn get_directional_derivative(&mut self, unknowns: &[u32], knowns: &[u32], dv_known: &[f64], dv_unknown: &mut [f64]) -> FmiResult {
+        Call::GetDirectionalDerivative.check(self.state)?;
+        let mut known_indices = [0usize; jacobian::N_KNOWNS];
+        if knowns.len() > known_indices.len() {
+            return Err(FmiError::error(format!("nKnown = {}: there are {} knowns (inputs and states)", knowns.len(), jacobian::N_KNOWNS)));
+        }
+        for (slot, vr) in known_indices.iter_mut().zip(knowns) {
+            let variable = Self::find(BaseType::Real, *vr)?;
+            *slot = match variable.binding {
+                Binding::Input(Input::Delta) => jacobian::DELTA_KNOWN,
+                Binding::Input(Input::U) => jacobian::SPEED_KNOWN,
+                Binding::Output(o) if variables::STATES.contains(&o) => state_index(o),
+                _ => return Err(FmiError::error(format!("{} is not a known: only inputs and continuous states are", variable.name))),
+            };
+        }
+        let inputs = self.settings.inputs;
+        let sensitivities = jacobian::sensitivities(self.simulation()?, inputs);
+        for (vr, out) in unknowns.iter().zip(dv_unknown.iter_mut()) {
+            let variable = Self::find(BaseType::Real, *vr)?;
+            let gradient = sensitivity(&sensitivities, variable)?.gradient;
+            *out = known_indices.iter().zip(dv_known).map(|(&k, dv)| gradient[k] * dv).sum();
+            if !out.is_finite() {
+                return Err(FmiError::error(format!("the derivative of {} is not defined here (a repeated eigenvalue or a non-finite state)", variable.name)));
+            }
+        }
+        Ok(())
+    }
+
     /// Checks that an FMU state call is allowed now (the `ffi` module handles the pointers).
     pub fn check_fmu_state_call(&self) -> FmiResult {
         Call::FmuState.check(self.state)
@@ -757,6 +788,33 @@ fn not_settable(variable: &Variable) -> FmiError {
         variable.name,
         variable.binding.causality()
     ))
+}
+
+/// The dual value (value and gradient over the knowns) of an unknown.
+fn sensitivity(s: &jacobian::Sensitivities, variable: &Variable) -> FmiResult<crate::model::dual::Dual<{ jacobian::N_KNOWNS }>> {
+    Ok(match variable.binding {
+        Binding::Derivative(state) => s.derivative[state_index(state)],
+        Binding::Output(o) => match o {
+            Output::V | Output::R | Output::P | Output::Phi | Output::Psi | Output::X | Output::Y => s.state[state_index(o)],
+            Output::Beta => s.beta,
+            Output::AY => s.a_y,
+            Output::DeltaApplied => s.delta_applied,
+            Output::DeltaSw => s.delta_sw,
+            Output::Alpha1 => s.alpha1,
+            Output::Alpha2 => s.alpha2,
+            Output::FzFl => s.loads[0],
+            Output::FzFr => s.loads[1],
+            Output::FzRl => s.loads[2],
+            Output::FzRr => s.loads[3],
+            Output::C1 => s.c1,
+            Output::C2 => s.c2,
+            Output::Fy1 => s.fy1,
+            Output::Fy2 => s.fy2,
+            Output::YawGainSs => s.yaw_gain_ss,
+            Output::MaxEigReal => s.max_eig_real,
+        },
+        _ => return Err(FmiError::error(format!("{} is not an unknown: only outputs and state derivatives are", variable.name))),
+    })
 }
 
 /// The position of a continuous state in the model's state vector (and in `STATES`).

@@ -86,6 +86,11 @@ impl Vehicle {
         &self.params
     }
 
+    /// M⁻¹ of the 3-DoF mass matrix (SPEC §2).
+    pub fn mass_inverse(&self) -> Matrix3<f64> {
+        self.mass_inverse
+    }
+
     /// Axle stiffnesses at the static loads (the linear model's C1, C2).
     pub fn static_stiffness(&self) -> AxleStiffness {
         self.static_stiffness

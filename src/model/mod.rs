@@ -2,8 +2,10 @@
 //! of motion, tires, maneuvers, closed-form analysis, integration and the running simulation.
 
 pub mod analysis;
+pub mod dual;
 pub mod equations;
 pub mod integration;
+pub mod jacobian;
 pub mod maneuver;
 pub mod outputs;
 pub mod parameters;
