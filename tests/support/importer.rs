@@ -1,0 +1,226 @@
+//! A small in-process importer for the hardening tests (`boundary`, `extremes`, `threads`):
+//! instances freed on drop, values by name, and a record of every logger call per instance name.
+//! The logger is fmi-sys's C shim, which formats the message printf-style as real importers do.
+//! Included with `#[path = "support/importer.rs"] mod importer;`; not every test uses every item.
+#![allow(dead_code)]
+
+use std::ffi::CString;
+use std::sync::{Mutex, OnceLock};
+
+use fmi_sys::fmi2::*;
+use vehicle::fmi::ffi::*;
+use vehicle::fmi::guid::GUID;
+use vehicle::fmi::variables::by_name;
+
+/// One logger call: the instance name it carried, its level (fmi-sys maps fmi2OK → Info,
+/// Warning → Warn, Discard → Trace, Error and Fatal → Error) and the formatted message.
+#[derive(Clone, Debug)]
+pub struct Message {
+    pub instance: String,
+    pub level: log::Level,
+    pub text: String,
+}
+
+static MESSAGES: Mutex<Vec<Message>> = Mutex::new(Vec::new());
+
+struct Recorder;
+
+impl log::Log for Recorder {
+    fn enabled(&self, _: &log::Metadata) -> bool {
+        true
+    }
+    fn log(&self, record: &log::Record) {
+        let message = Message { instance: record.target().to_string(), level: record.level(), text: record.args().to_string() };
+        MESSAGES.lock().unwrap_or_else(|e| e.into_inner()).push(message);
+    }
+    fn flush(&self) {}
+}
+
+/// Installs the recording logger once per test binary.
+pub fn install_recorder() {
+    static ONCE: OnceLock<()> = OnceLock::new();
+    ONCE.get_or_init(|| {
+        log::set_logger(&Recorder).expect("no other logger in this test binary");
+        log::set_max_level(log::LevelFilter::Trace);
+    });
+}
+
+/// Every message logged so far for the instance name `instance`.
+pub fn messages(instance: &str) -> Vec<Message> {
+    MESSAGES.lock().unwrap_or_else(|e| e.into_inner()).iter().filter(|m| m.instance == instance).cloned().collect()
+}
+
+/// The messages of `instance` as one text, one per line.
+pub fn log_text(instance: &str) -> String {
+    messages(instance).iter().map(|m| m.text.as_str()).collect::<Vec<_>>().join("\n")
+}
+
+/// Importer callbacks: fmi-sys's printf-formatting logger shim, no memory functions (SPEC §9).
+pub fn callbacks() -> fmi2CallbackFunctions {
+    install_recorder();
+    fmi2CallbackFunctions {
+        logger: Some(fmi_sys::fmi2::logger::callback_logger_handler),
+        allocateMemory: None,
+        freeMemory: None,
+        stepFinished: None,
+        componentEnvironment: std::ptr::null_mut(),
+    }
+}
+
+/// The value reference of a variable by name.
+pub fn vr(name: &str) -> u32 {
+    by_name(name).unwrap_or_else(|| panic!("no variable {name}")).value_reference
+}
+
+/// The compiled GUID as a C string.
+pub fn guid() -> CString {
+    CString::new(GUID).unwrap()
+}
+
+pub const OK: fmi2Status = fmi2Status_fmi2OK;
+pub const WARNING: fmi2Status = fmi2Status_fmi2Warning;
+pub const DISCARD: fmi2Status = fmi2Status_fmi2Discard;
+pub const ERROR: fmi2Status = fmi2Status_fmi2Error;
+pub const FATAL: fmi2Status = fmi2Status_fmi2Fatal;
+
+/// An FMU instance, freed on drop.
+pub struct Fmu {
+    pub c: fmi2Component,
+    pub name: String,
+    _callbacks: Box<fmi2CallbackFunctions>,
+}
+
+impl Fmu {
+    /// An instance of the interface `kind`; `logging_on` enables every log category.
+    pub fn of_type(name: &str, kind: fmi2Type, logging_on: bool) -> Fmu {
+        let callbacks = Box::new(callbacks());
+        let c_name = CString::new(name).unwrap();
+        let c = fmi2Instantiate(c_name.as_ptr(), kind, guid().as_ptr(), std::ptr::null(), &*callbacks, 0, logging_on as i32);
+        assert!(!c.is_null(), "{name} instantiates: {}", log_text(name));
+        Fmu { c, name: name.into(), _callbacks: callbacks }
+    }
+
+    /// A co-simulation instance; `logging_on` enables every log category.
+    pub fn with_logging(name: &str, logging_on: bool) -> Fmu {
+        Self::of_type(name, fmi2Type_fmi2CoSimulation, logging_on)
+    }
+
+    /// A Model Exchange instance with loggingOn = false.
+    pub fn model_exchange(name: &str) -> Fmu {
+        Self::of_type(name, fmi2Type_fmi2ModelExchange, false)
+    }
+
+    /// A co-simulation instance with loggingOn = false (errors and discards are still logged).
+    pub fn new(name: &str) -> Fmu {
+        Self::with_logging(name, false)
+    }
+
+    /// SetupExperiment (no stop time), EnterInitializationMode, ExitInitializationMode: the
+    /// status of the exit (the first two must succeed).
+    pub fn initialize_at(&self, start_time: f64) -> fmi2Status {
+        assert_eq!(fmi2SetupExperiment(self.c, 0, 0.0, start_time, 0, 0.0), OK, "{}", self.logged());
+        assert_eq!(fmi2EnterInitializationMode(self.c), OK, "{}", self.logged());
+        fmi2ExitInitializationMode(self.c)
+    }
+
+    /// `initialize_at(0.0)`.
+    pub fn initialize(&self) -> fmi2Status {
+        self.initialize_at(0.0)
+    }
+
+    pub fn set_real(&self, name: &str, value: f64) -> fmi2Status {
+        fmi2SetReal(self.c, &vr(name), 1, &value)
+    }
+
+    pub fn set_integer(&self, name: &str, value: i32) -> fmi2Status {
+        fmi2SetInteger(self.c, &vr(name), 1, &value)
+    }
+
+    pub fn set_boolean(&self, name: &str, value: bool) -> fmi2Status {
+        fmi2SetBoolean(self.c, &vr(name), 1, &(value as i32))
+    }
+
+    /// Sets Reals, Integers and Booleans by name, asserting fmi2OK for each.
+    pub fn set_all(&self, reals: &[(&str, f64)], integers: &[(&str, i32)], booleans: &[(&str, bool)]) {
+        for &(name, value) in reals {
+            assert_eq!(self.set_real(name, value), OK, "{} = {value}: {}", name, self.logged());
+        }
+        for &(name, value) in integers {
+            assert_eq!(self.set_integer(name, value), OK, "{} = {value}: {}", name, self.logged());
+        }
+        for &(name, value) in booleans {
+            assert_eq!(self.set_boolean(name, value), OK, "{} = {value}: {}", name, self.logged());
+        }
+    }
+
+    /// A Real by name with the status of the read.
+    pub fn try_get_real(&self, name: &str) -> (fmi2Status, f64) {
+        let mut value = f64::NAN;
+        let status = fmi2GetReal(self.c, &vr(name), 1, &mut value);
+        (status, value)
+    }
+
+    /// A Real by name; the read must succeed.
+    pub fn get_real(&self, name: &str) -> f64 {
+        let (status, value) = self.try_get_real(name);
+        assert_eq!(status, OK, "get {name}: {}", self.logged());
+        value
+    }
+
+    /// Every Real variable (value references 0..count), read in one call.
+    pub fn get_all_reals(&self) -> (fmi2Status, Vec<f64>) {
+        let vrs: Vec<u32> = (0..vehicle::fmi::variables::N_REALS as u32).collect();
+        let mut values = vec![f64::NAN; vrs.len()];
+        let status = fmi2GetReal(self.c, vrs.as_ptr(), vrs.len(), values.as_mut_ptr());
+        (status, values)
+    }
+
+    pub fn step(&self, tc: f64, h: f64) -> fmi2Status {
+        fmi2DoStep(self.c, tc, h, 1)
+    }
+
+    /// `steps` steps of `h` from `t0` (tc = t0 + k·h); the first status that is not fmi2OK, or fmi2OK.
+    pub fn run_from(&self, t0: f64, steps: usize, h: f64) -> fmi2Status {
+        for k in 0..steps {
+            let status = self.step(t0 + k as f64 * h, h);
+            if status != OK {
+                return status;
+            }
+        }
+        OK
+    }
+
+    /// `run_from(0.0, steps, h)`.
+    pub fn run(&self, steps: usize, h: f64) -> fmi2Status {
+        self.run_from(0.0, steps, h)
+    }
+
+    /// fmi2GetRealStatus(fmi2LastSuccessfulTime).
+    pub fn last_successful_time(&self) -> f64 {
+        let mut time = f64::NAN;
+        assert_eq!(fmi2GetRealStatus(self.c, fmi2StatusKind_fmi2LastSuccessfulTime, &mut time), OK, "{}", self.logged());
+        time
+    }
+
+    /// fmi2GetBooleanStatus(fmi2Terminated).
+    pub fn terminated(&self) -> bool {
+        let mut terminated = -1;
+        assert_eq!(fmi2GetBooleanStatus(self.c, fmi2StatusKind_fmi2Terminated, &mut terminated), OK, "{}", self.logged());
+        assert!(terminated == 0 || terminated == 1, "an fmi2Boolean: {terminated}");
+        terminated == 1
+    }
+
+    pub fn messages(&self) -> Vec<Message> {
+        messages(&self.name)
+    }
+
+    pub fn logged(&self) -> String {
+        log_text(&self.name)
+    }
+}
+
+impl Drop for Fmu {
+    fn drop(&mut self) {
+        fmi2FreeInstance(self.c);
+    }
+}
