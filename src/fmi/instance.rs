@@ -302,8 +302,8 @@ impl Instance {
     }
 
     fn current_outputs(&mut self) -> FmiResult<Outputs> {
-        if let Some(outputs) = self.outputs {
-            return Ok(outputs);
+        if let Some(outputs) = &self.outputs {
+            return Ok(*outputs);
         }
         let inputs = self.settings.inputs;
         let outputs = self.simulation()?.outputs(inputs);
@@ -311,9 +311,16 @@ impl Instance {
         Ok(outputs)
     }
 
-    /// Logs each out-of-range condition of SPEC §8 the first time it occurs.
+    /// Logs each out-of-range condition of SPEC §8 the first time it occurs. Only the
+    /// diagnostics are computed: the other outputs wait for an fmi2GetReal.
     fn warn_once_about_range(&mut self) -> FmiResult {
-        let now = self.current_outputs()?.diagnostics;
+        let now = match &self.outputs {
+            Some(outputs) => outputs.diagnostics,
+            None => {
+                let inputs = self.settings.inputs;
+                self.simulation()?.diagnostics(inputs)
+            }
+        };
         let time = self.simulation.as_ref().map_or(0.0, Simulation::time);
         let (g, u) = (self.settings.params.g, self.settings.inputs.u);
         if now.lateral_acceleration_high && !self.warned.lateral_acceleration_high {
@@ -630,11 +637,11 @@ impl Instance {
         Ok(())
     }
 
-    /// fmi2GetNominalsOfContinuousStates: 1 for every state (they are O(1) in SI units).
+    /// fmi2GetNominalsOfContinuousStates: the typical magnitude of each state.
     pub fn get_nominals_of_continuous_states(&mut self, nominals: &mut [f64]) -> FmiResult {
         Call::GetNominalsOfContinuousStates.check(self.state)?;
         Self::check_count("nx", nominals.len(), N_CONTINUOUS_STATES)?;
-        nominals.fill(1.0);
+        nominals.copy_from_slice(&variables::STATE_NOMINALS);
         Ok(())
     }
 

@@ -92,6 +92,11 @@ pub enum Binding {
 /// v, r, p, φ, ψ, X, Y; in 2-DoF p and φ stay zero with zero derivatives).
 pub const STATES: [Output; 7] = [Output::V, Output::R, Output::P, Output::Phi, Output::Psi, Output::X, Output::Y];
 
+/// Nominal magnitudes of the states (fmi2GetNominalsOfContinuousStates), in SI units. Importers
+/// derive the absolute tolerance from them (fmpy's CVode: rtol·nominal): with 1 everywhere the
+/// small angular states (peaks 0.01–0.5) were integrated 100× less accurately than asked.
+pub const STATE_NOMINALS: [f64; 7] = [0.1, 0.1, 0.01, 0.01, 0.1, 1.0, 1.0];
+
 /// The FMI base type of a variable.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum BaseType {

@@ -26,7 +26,9 @@ EnterInitializationMode ExitInitializationMode Terminate Reset GetReal GetIntege
 SetReal SetInteger SetBoolean SetString GetFMUstate SetFMUstate FreeFMUstate SerializedFMUstateSize
 SerializeFMUstate DeSerializeFMUstate GetDirectionalDerivative SetRealInputDerivatives
 GetRealOutputDerivatives DoStep CancelStep GetStatus GetRealStatus GetIntegerStatus GetBooleanStatus
-GetStringStatus""".split()
+GetStringStatus SetTime SetContinuousStates GetContinuousStates GetDerivatives
+GetNominalsOfContinuousStates GetEventIndicators EnterEventMode NewDiscreteStates
+EnterContinuousTimeMode CompletedIntegratorStep""".split()
 
 
 @pytest.fixture(scope="module")
@@ -66,7 +68,7 @@ def guid(model_description):
     return model_description.guid.encode()
 
 
-def test_all_34_functions_are_exported(library):
+def test_all_44_functions_are_exported(library):
     symbols = subprocess.run(["nm", "-D", "--defined-only", str(library.path)], capture_output=True,
                              text=True, check=True).stdout.split()
     exported = {s for s in symbols if s.startswith("fmi2")}

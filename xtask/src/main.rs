@@ -72,6 +72,8 @@ fn test() -> TaskResult {
     setup::ensure_libclang()?;
     run(cargo().args(["test", "--workspace", "--quiet"]))?;
     let fmu = build_fmu()?;
+    // The second importer (rust-fmi) loads the packaged archive, so it runs after packaging.
+    run(cargo().args(["test", "--quiet", "--test", "rust_fmi_importer", "--", "--ignored"]).env("VEHICLE_FMU", &fmu))?;
     let python = setup::ensure_venv()?;
     run(Command::new(&python).args(["-m", "fmpy", "validate"]).arg(&fmu))?;
     run(Command::new(&python)

@@ -22,7 +22,9 @@ pub fn build() -> Result<PathBuf, String> {
     let documentation = staging.join("index.html");
     run(cargo().args(["run", "--quiet", "--bin", "vehicle-codegen", "--", "documentation"]).arg(&documentation))?;
     run(cargo().args(["build", "--release", "--lib"]))?;
-    let library = root().join(format!("target/release/lib{MODEL_IDENTIFIER}.so"));
+    // The library is where cargo put it: CARGO_TARGET_DIR when set, else target/.
+    let target_dir = std::env::var_os("CARGO_TARGET_DIR").map_or_else(|| root().join("target"), std::path::PathBuf::from);
+    let library = target_dir.join(format!("release/lib{MODEL_IDENTIFIER}.so"));
 
     let fmu = root().join("target/fmu/vehicle.fmu");
     let file = std::fs::File::create(&fmu).map_err(|e| format!("cannot create {}: {e}", fmu.display()))?;
