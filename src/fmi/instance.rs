@@ -307,6 +307,17 @@ impl Instance {
         }
         let inputs = self.settings.inputs;
         let outputs = self.simulation()?.outputs(inputs);
+        // No output is ever handed out non-finite with fmi2OK (extreme but finite inputs can
+        // still overflow a derived quantity).
+        if let Some(variable) = variables::VARIABLES.iter().find(|v| match v.binding {
+            Binding::Output(o) => !output_value(&outputs, o).is_finite(),
+            _ => false,
+        }) {
+            return Err(FmiError::error(format!(
+                "output {} is not finite at u = {} m/s, delta = {} rad: the parameters or inputs are beyond what the model can evaluate",
+                variable.name, inputs.u, inputs.delta
+            )));
+        }
         self.outputs = Some(outputs);
         Ok(outputs)
     }

@@ -1,6 +1,6 @@
 //! Closed-form analysis of the linear model (SPEC §4) and its state matrices and eigenvalues.
 
-use nalgebra::{Complex, Matrix2, SMatrix, SVector};
+use nalgebra::{Complex, Matrix2, SMatrix, SVector, Schur};
 
 use super::equations::{State, Vehicle, N_LINEAR, R, V};
 
@@ -79,12 +79,23 @@ pub fn linear_system(vehicle: &Vehicle, u: f64) -> LinearSystem {
 
 /// Visits the eigenvalues of the dynamic states at speed u: [v, r] in 2-DoF, [v, r, p, φ] in 3-DoF
 /// (ψ only integrates r and would add a zero eigenvalue). Fixed-size, no allocation.
+///
+/// The Schur iteration is bounded: on matrices it cannot reduce (non-finite or absurd entries)
+/// nalgebra's unbounded `complex_eigenvalues` never returns (found by fuzzing); then NaN is visited.
 fn visit_eigenvalues(vehicle: &Vehicle, u: f64, mut visit: impl FnMut(Complex<f64>)) {
+    const MAX_ITERATIONS: usize = 10_000;
     let f = linear_system(vehicle, u).f;
+    let failed = Complex::new(f64::NAN, f64::NAN);
     if vehicle.params().roll_dof {
-        f.fixed_view::<4, 4>(V, V).into_owned().complex_eigenvalues().iter().for_each(|&l| visit(l));
+        match Schur::try_new(f.fixed_view::<4, 4>(V, V).into_owned(), f64::EPSILON, MAX_ITERATIONS) {
+            Some(schur) => schur.complex_eigenvalues().iter().for_each(|&l| visit(l)),
+            None => visit(failed),
+        }
     } else {
-        f.fixed_view::<2, 2>(V, V).into_owned().complex_eigenvalues().iter().for_each(|&l| visit(l));
+        match Schur::try_new(f.fixed_view::<2, 2>(V, V).into_owned(), f64::EPSILON, MAX_ITERATIONS) {
+            Some(schur) => schur.complex_eigenvalues().iter().for_each(|&l| visit(l)),
+            None => visit(failed),
+        }
     }
 }
 
@@ -98,7 +109,8 @@ pub fn eigenvalues(vehicle: &Vehicle, u: f64) -> Vec<Complex<f64>> {
 /// Largest real part of the eigenvalues at speed u (negative: stable), 1/s.
 pub fn max_eigenvalue_real_part(vehicle: &Vehicle, u: f64) -> f64 {
     let mut largest = f64::NEG_INFINITY;
-    visit_eigenvalues(vehicle, u, |l| largest = largest.max(l.re));
+    // NaN propagates (f64::max would drop it): a failed eigenvalue computation stays visible.
+    visit_eigenvalues(vehicle, u, |l| largest = if l.re.is_nan() || largest.is_nan() { f64::NAN } else { largest.max(l.re) });
     largest
 }
 

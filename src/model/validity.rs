@@ -99,6 +99,22 @@ impl Parameters {
                 return violation("h", self.h, "must be != 0 with load_transfer = 2 (the report's mode divides by 4*h)");
             }
         }
+        // Finite parameters can still overflow what is derived from them (2·C_f, m·g, Kφ, …).
+        let stiffness = tires::axle_stiffness(self, &tires::static_loads(self));
+        let derived = [
+            ("C_f", 2.0 * self.c_f, "the front axle stiffness 2*C_f"),
+            ("C_r", 2.0 * self.c_r, "the rear axle stiffness 2*C_r"),
+            ("m, g", self.m * self.g, "the weight m*g"),
+            ("K_phi_f + K_phi_r + m_s*g*h", self.net_roll_stiffness(), "the net roll stiffness"),
+            ("D_phi_f + D_phi_r", self.net_roll_damping(), "the net roll damping"),
+            ("x1 - x2", self.wheelbase(), "the wheelbase"),
+            ("tire_a, tire_b", stiffness.c1 + stiffness.c2, "the axle stiffnesses at the static loads"),
+        ];
+        for (variables, value, what) in derived {
+            if !value.is_finite() {
+                return violation(variables, value, &format!("{what} must be finite"));
+            }
+        }
         if self.load_dependent_tires {
             let loads = tires::static_loads(self);
             for load in [loads.front_per_tire(), loads.rear_per_tire()] {
