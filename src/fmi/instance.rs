@@ -4,7 +4,8 @@
 
 use std::path::PathBuf;
 
-use crate::model::jacobian;
+use crate::model::integration::{MAX_EXACT_STEP, MAX_RK4_STEP};
+use crate::model::{analysis, jacobian};
 use crate::model::outputs::{Diagnostics, Outputs};
 use crate::model::parameters::{LoadTransfer, ManeuverKind, Parameters};
 use crate::model::simulation::{Inputs, Simulation, StepError};
@@ -108,6 +109,12 @@ impl Default for Settings {
         }
     }
 }
+
+/// Largest |F|·h of the exact discretization: physical parameters give 1e-2…1e2.
+const MAX_STIFFNESS: f64 = 1e8;
+
+/// Most internal steps one fmi2DoStep may take (a bound on its run time: about a second).
+const MAX_INTERNAL_STEPS: f64 = 1e7;
 
 /// Two communication points closer than this are the same point: importers' step sizes jitter
 /// in their last bits (FMI2-RULES 10).
@@ -301,25 +308,31 @@ impl Instance {
         Ok(self.simulation.as_mut().expect("built above"))
     }
 
+    /// The outputs at the current time, computed once after each change.
     fn current_outputs(&mut self) -> FmiResult<Outputs> {
-        if let Some(outputs) = &self.outputs {
-            return Ok(*outputs);
+        if self.outputs.is_none() {
+            let inputs = self.settings.inputs;
+            let outputs = match (&mut self.simulation, self.parameters_changed) {
+                (Some(simulation), false) => simulation.outputs(inputs),
+                _ => self.simulation()?.outputs(inputs),
+            };
+            // No output is ever handed out non-finite with fmi2OK (extreme but finite inputs can
+            // still overflow a derived quantity). The variable is looked up only when one is.
+            let non_finite = || {
+                variables::VARIABLES.iter().find(|v| match v.binding {
+                    Binding::Output(o) => !output_value(&outputs, o).is_finite(),
+                    _ => false,
+                })
+            };
+            if let Some(variable) = if outputs.all_finite() { None } else { non_finite() } {
+                return Err(FmiError::error(format!(
+                    "output {} is not finite at u = {} m/s, delta = {} rad: the parameters or inputs are beyond what the model can evaluate",
+                    variable.name, inputs.u, inputs.delta
+                )));
+            }
+            self.outputs = Some(outputs);
         }
-        let inputs = self.settings.inputs;
-        let outputs = self.simulation()?.outputs(inputs);
-        // No output is ever handed out non-finite with fmi2OK (extreme but finite inputs can
-        // still overflow a derived quantity).
-        if let Some(variable) = variables::VARIABLES.iter().find(|v| match v.binding {
-            Binding::Output(o) => !output_value(&outputs, o).is_finite(),
-            _ => false,
-        }) {
-            return Err(FmiError::error(format!(
-                "output {} is not finite at u = {} m/s, delta = {} rad: the parameters or inputs are beyond what the model can evaluate",
-                variable.name, inputs.u, inputs.delta
-            )));
-        }
-        self.outputs = Some(outputs);
-        Ok(outputs)
+        Ok(*self.outputs.as_ref().expect("computed above"))
     }
 
     /// Logs each out-of-range condition of SPEC §8 the first time it occurs. Only the
@@ -329,7 +342,10 @@ impl Instance {
             Some(outputs) => outputs.diagnostics,
             None => {
                 let inputs = self.settings.inputs;
-                self.simulation()?.diagnostics(inputs)
+                match (&mut self.simulation, self.parameters_changed) {
+                    (Some(simulation), false) => simulation.diagnostics(inputs),
+                    _ => self.simulation()?.diagnostics(inputs),
+                }
             }
         };
         let time = self.simulation.as_ref().map_or(0.0, Simulation::time);
@@ -375,17 +391,25 @@ impl Instance {
             Binding::Parameter(p) => self.settings.params.real(p),
             Binding::Calculated(which) => {
                 let handling = *self.simulation()?.handling();
-                match which {
+                let value = match which {
                     Calculated::KUs => handling.k_us,
                     Calculated::RollGradient => handling.roll_gradient,
                     Calculated::UChar => handling.u_char,
                     Calculated::UCrit => handling.u_crit,
+                };
+                if !value.is_finite() {
+                    return Err(FmiError::error(format!("{} = {value} is not finite: the parameters are beyond what the closed form can evaluate", variable.name)));
                 }
+                value
             }
             Binding::Output(which) => output_value(&self.current_outputs()?, which),
             Binding::Derivative(state) => {
                 let inputs = self.settings.inputs;
-                self.simulation()?.derivative(inputs)[state_index(state)]
+                let value = self.simulation()?.derivative(inputs)[state_index(state)];
+                if !value.is_finite() {
+                    return Err(FmiError::error(format!("{} = {value} is not finite: the parameters or inputs are beyond what the model can evaluate", variable.name)));
+                }
+                value
             }
             Binding::Structural(_) => unreachable!("structural parameters are Integer or Boolean"),
         })
@@ -542,6 +566,32 @@ impl Instance {
             )));
         }
         let step_end = current_point + step_size;
+        // At huge times the floating-point grid is coarser than the step: refuse rather than
+        // integrate a different interval than the one asked for.
+        if !step_end.is_finite() || ((step_end - current_point) - step_size).abs() > 0.01 * step_size {
+            return Err(FmiError::error(format!(
+                "a step of {step_size} s from t = {current_point} cannot be represented (the time is too large for this step)"
+            )));
+        }
+        // The simulation integrates from its own time, so that consecutive steps cover the time
+        // axis without gaps or overlaps when tc jitters; that interval is what the bound is on.
+        let max_internal_step = if simulation.vehicle().is_linear() { MAX_EXACT_STEP } else { MAX_RK4_STEP };
+        let interval = step_end - time;
+        if interval / max_internal_step > MAX_INTERNAL_STEPS {
+            return Err(FmiError::error(format!(
+                "the step from t = {time} to {step_end} would take more than {MAX_INTERNAL_STEPS:e} internal steps of {max_internal_step} s; use shorter communication steps"
+            )));
+        }
+        // nalgebra's matrix exponential does not return on absurdly stiff matrices (found by
+        // fuzzing with D_phi_f = 3.6e88): a model that stiff is refused, not integrated.
+        if simulation.vehicle().is_linear() {
+            let stiffness = simulation.linear_system_norm(inputs.u) * max_internal_step;
+            if !(stiffness < MAX_STIFFNESS) {
+                return Err(FmiError::error(format!(
+                    "the parameters make the model too stiff to integrate: |F|*h = {stiffness:e} (limit {MAX_STIFFNESS:e}); check the parameter values"
+                )));
+            }
+        }
         if let Some(stop) = stop_time {
             if step_end > stop + time_tolerance(stop) {
                 return Err(FmiError::error(format!("the step would end at t = {step_end}, beyond stopTime = {stop}")));
@@ -742,6 +792,9 @@ impl Instance {
         let simulation = match &saved.simulation {
             None => None,
             Some(record) => {
+                if !record.time.is_finite() || record.state.iter().any(|x| !x.is_finite()) {
+                    return Err(invalid(format!("non-finite time {} or state {:?}", record.time, record.state)));
+                }
                 let mut simulation = Simulation::new(&record.params.parameters().map_err(invalid)?, record.time)
                     .map_err(|e| invalid(e.to_string()))?;
                 simulation.set_time_and_state(record.time, record.state.into());

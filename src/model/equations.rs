@@ -124,8 +124,22 @@ impl Vehicle {
 
     /// The derivative together with the axle forces behind it (the outputs need both).
     pub fn derivative_and_forces(&self, z: &State, delta: f64, u: f64) -> (State, AxleForces) {
+        let (sin_psi, cos_psi) = z[PSI].sin_cos();
+        self.derivative_and_forces_with_heading(z, delta, u, sin_psi, cos_psi)
+    }
+
+    /// `derivative_and_forces` with sin ψ and cos ψ given: the integrators compute them once per
+    /// step and reuse them (the same numbers as `derivative_and_forces` when they are ψ.sin_cos()).
+    pub(crate) fn derivative_and_forces_with_heading(
+        &self,
+        z: &State,
+        delta: f64,
+        u: f64,
+        sin_psi: f64,
+        cos_psi: f64,
+    ) -> (State, AxleForces) {
         let forces = self.axle_forces(z, delta, u);
-        (self.derivative_with(z, u, &forces), forces)
+        (self.derivative_with(z, u, &forces, sin_psi, cos_psi), forces)
     }
 
     /// Time derivative of the full state with the tire stiffness held at its static value: the
@@ -133,12 +147,14 @@ impl Vehicle {
     pub fn linear_derivative(&self, z: &State, delta: f64, u: f64) -> State {
         let loads = tires::static_loads(&self.params);
         let forces = self.forces_with(z, delta, u, loads, self.static_stiffness);
-        self.derivative_with(z, u, &forces)
+        let (sin_psi, cos_psi) = z[PSI].sin_cos();
+        self.derivative_with(z, u, &forces, sin_psi, cos_psi)
     }
 
-    fn derivative_with(&self, z: &State, u: f64, f: &AxleForces) -> State {
+    #[inline]
+    fn derivative_with(&self, z: &State, u: f64, f: &AxleForces, sin_psi: f64, cos_psi: f64) -> State {
         let p = &self.params;
-        let (v, r, roll_rate, phi, psi) = (z[V], z[R], z[P], z[PHI], z[PSI]);
+        let (v, r, roll_rate, phi) = (z[V], z[R], z[P], z[PHI]);
         // Right-hand sides of the lateral, yaw and roll equations (SPEC §2, report part 2 eqs. 1–3).
         let lateral = f.fy1 + f.fy2 - p.m * u * r;
         let yaw = p.x1 * f.fy1 + p.x2 * f.fy2;
@@ -155,7 +171,6 @@ impl Vehicle {
             dz[R] = yaw / p.i_z;
         }
         dz[PSI] = r;
-        let (sin_psi, cos_psi) = psi.sin_cos();
         dz[X] = u * cos_psi - v * sin_psi;
         dz[Y] = u * sin_psi + v * cos_psi;
         dz

@@ -1,8 +1,12 @@
 //! Integration over one internal step: an exact discretization of the linear model (matrix
 //! exponential of the system augmented with the steer signal's generator) and classical RK4 for
-//! the load-dependent tires. Both are allocation-free (fixed-size nalgebra types).
+//! the load-dependent tires. Both are allocation-free (fixed-size nalgebra types and arrays).
+//!
+//! Cost: a step computes sin ψ and cos ψ once (at its end; the start's come from the previous
+//! step), and everything else near ψ by the angle-addition formulas with a short Taylor series of
+//! the small increment, accurate to rounding.
 
-use nalgebra::{SMatrix, SVector};
+use nalgebra::SMatrix;
 
 use super::analysis::LinearSystem;
 use super::equations::{State, Vehicle, N_LINEAR, PSI, V, X, Y};
@@ -18,37 +22,131 @@ pub const MAX_RK4_STEP: f64 = 1e-3;
 /// sine' = ω·cosine, cosine' = −ω·sine.
 const N_STEER: usize = 4;
 const N_AUGMENTED: usize = N_LINEAR + N_STEER;
+/// Rows of the combined propagator: the end state's v…ψ, then the midpoint's v and ψ (all the
+/// path quadrature needs of the midpoint), padded to an even count for two-lane arithmetic.
+const N_ROWS: usize = 8;
+const MID_V: usize = N_LINEAR;
+const MID_PSI: usize = N_LINEAR + 1;
 
-type LinearState = SVector<f64, N_LINEAR>;
+/// Increments below this (rad) take the Taylor series in `sin_cos_small`; above it, the libm.
+const SMALL_ANGLE: f64 = 0.1;
 
-/// z(τ) = Φ·z(0) + Γ·w(0) over one fixed step τ.
-#[derive(Clone, Copy, Debug, PartialEq)]
-struct Propagator {
-    phi: SMatrix<f64, N_LINEAR, N_LINEAR>,
-    gamma: SMatrix<f64, N_LINEAR, N_STEER>,
+/// sin d and cos d − 1 for |d| ≤ `SMALL_ANGLE`: Taylor series to d⁹ and d¹⁰, whose remainders
+/// (d¹¹/11!, d¹²/12! < 3e-19·d) are below rounding.
+#[inline]
+fn sin_cos_small(d: f64) -> (f64, f64) {
+    let x = d * d;
+    let sin = d + d * x * (-1.0 / 6.0 + x * (1.0 / 120.0 + x * (-1.0 / 5040.0 + x * (1.0 / 362_880.0))));
+    let cos_m1 = x * (-0.5 + x * (1.0 / 24.0 + x * (-1.0 / 720.0 + x * (1.0 / 40_320.0 - x * (1.0 / 3_628_800.0)))));
+    (sin, cos_m1)
 }
 
-impl Propagator {
-    fn from_exponential(e: &SMatrix<f64, N_AUGMENTED, N_AUGMENTED>) -> Self {
-        Self {
-            phi: e.fixed_view::<N_LINEAR, N_LINEAR>(0, 0).into_owned(),
-            gamma: e.fixed_view::<N_LINEAR, N_STEER>(0, N_LINEAR).into_owned(),
+/// Spacing of the points where `Trig` calls the libm, rad: the increment to any argument is then
+/// below it, inside `SMALL_ANGLE`.
+const TRIG_GRID: f64 = 1.0 / 16.0;
+/// Arguments from this magnitude on go to the libm directly (2⁴⁰ rad, far beyond any heading).
+const TRIG_LIMIT: f64 = 1_099_511_627_776.0;
+
+/// sin x and cos x as the libm's at the multiple of 1/16 rad next to x (toward zero), moved to x by the
+/// angle-addition formulas with `sin_cos_small` (within a few units of the last place of the
+/// libm's), remembering the last multiple: consecutive arguments (a heading, a sine's phase
+/// step after step) reach the libm only every 1/16 rad. The result depends on x alone, not on
+/// what was remembered.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Trig {
+    point: f64,
+    sin: f64,
+    cos: f64,
+}
+
+impl Default for Trig {
+    fn default() -> Self {
+        Self { point: 0.0, sin: 0.0, cos: 1.0 }
+    }
+}
+
+impl Trig {
+    /// (sin x, cos x).
+    #[inline]
+    pub fn sin_cos(&mut self, x: f64) -> (f64, f64) {
+        if !(x.abs() < TRIG_LIMIT) {
+            return x.sin_cos();
+        }
+        // Exact: the multiple of the grid toward zero from x (a cast, where f64::round would call
+        // the libm on baseline x86-64), and x minus it (Sterbenz).
+        let point = ((x * (1.0 / TRIG_GRID)) as i64) as f64 * TRIG_GRID;
+        if point.to_bits() != self.point.to_bits() {
+            (self.sin, self.cos) = point.sin_cos();
+            self.point = point;
+        }
+        let (s, c_m1) = sin_cos_small(x - point);
+        (self.sin + (self.sin * c_m1 + self.cos * s), self.cos + (self.cos * c_m1 - self.sin * s))
+    }
+}
+
+/// The sine and cosine of a heading ψ.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Heading {
+    /// ψ, rad.
+    pub psi: f64,
+    /// sin ψ.
+    pub sin: f64,
+    /// cos ψ.
+    pub cos: f64,
+}
+
+impl Heading {
+    /// Straight ahead.
+    pub const ZERO: Heading = Heading { psi: 0.0, sin: 0.0, cos: 1.0 };
+
+    /// sin ψ and cos ψ by `Trig`.
+    #[inline]
+    pub fn of(psi: f64, trig: &mut Trig) -> Self {
+        let (sin, cos) = trig.sin_cos(psi);
+        Self { psi, sin, cos }
+    }
+
+    /// sin and cos of a heading near this one, by the angle-addition formulas (exact to rounding).
+    #[inline]
+    pub fn near(&self, psi: f64) -> (f64, f64) {
+        let d = psi - self.psi;
+        if d.abs() <= SMALL_ANGLE {
+            let (s, c_m1) = sin_cos_small(d);
+            (self.sin + (self.sin * c_m1 + self.cos * s), self.cos + (self.cos * c_m1 - self.sin * s))
+        } else {
+            psi.sin_cos()
         }
     }
+}
 
-    fn apply(&self, z: &LinearState, w: &SVector<f64, N_STEER>) -> LinearState {
-        self.phi * z + self.gamma * w
+/// The steer polynomial τ later on the same segment: the affine part moved along its slope, the
+/// sine part rotated by ω·τ (exact to rounding; `Segment::polynomial_at` gives the same numbers
+/// to rounding).
+#[inline]
+pub fn advance_steer(p: &SteerPolynomial, tau: f64) -> SteerPolynomial {
+    let angle = SINE_OMEGA * tau;
+    let (s, c_m1) = if angle.abs() <= SMALL_ANGLE {
+        sin_cos_small(angle)
+    } else {
+        let (s, c) = angle.sin_cos();
+        (s, c - 1.0)
+    };
+    SteerPolynomial {
+        affine: p.affine + p.slope * tau,
+        slope: p.slope,
+        sine: p.sine + (p.sine * c_m1 + p.cosine * s),
+        cosine: p.cosine + (p.cosine * c_m1 - p.sine * s),
     }
 }
 
-/// The exact discretization of the linear model for one step length and speed, with the
-/// half-step propagator the path quadrature needs.
+/// The exact discretization of the linear model for one step length and speed: one matrix that
+/// maps the start's [v, r, p, φ, ψ] and steer generator state to the end's v…ψ and the
+/// midpoint's v and ψ (for the path quadrature), stored by columns.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Discretization {
     step: f64,
     speed: f64,
-    half: Propagator,
-    full: Propagator,
+    columns: [[f64; N_ROWS]; N_AUGMENTED],
 }
 
 impl Discretization {
@@ -64,12 +162,15 @@ impl Discretization {
         augmented[(N_LINEAR + 3, N_LINEAR + 2)] = -SINE_OMEGA;
         let half = (augmented * (0.5 * step)).exp();
         let full = half * half;
-        Self {
-            step,
-            speed,
-            half: Propagator::from_exponential(&half),
-            full: Propagator::from_exponential(&full),
+        let mut columns = [[0.0; N_ROWS]; N_AUGMENTED];
+        for (j, column) in columns.iter_mut().enumerate() {
+            for i in 0..N_LINEAR {
+                column[i] = full[(i, j)];
+            }
+            column[MID_V] = half[(V, j)];
+            column[MID_PSI] = half[(PSI, j)];
         }
+        Self { step, speed, columns }
     }
 
     /// The step length and speed it was computed for: recomputing from them gives the same bits.
@@ -84,23 +185,109 @@ impl Discretization {
         self.speed == speed && (self.step - step).abs() <= 1e-10 * self.step
     }
 
-    /// Advances `z` over one step with steer `steer` (given at the step start) at speed u. The
-    /// states v…ψ are exact; X, Y use Simpson's rule on the exact start, mid and end states.
-    pub fn advance(&self, z: &mut State, steer: &SteerPolynomial, u: f64) {
-        let w = SVector::<f64, N_STEER>::new(steer.affine, steer.slope, steer.sine, steer.cosine);
-        let start: LinearState = z.fixed_rows::<N_LINEAR>(0).into_owned();
-        let mid = self.half.apply(&start, &w);
-        let end = self.full.apply(&start, &w);
-        let velocity = |s: &LinearState| {
-            let (sin_psi, cos_psi) = s[PSI].sin_cos();
-            (u * cos_psi - s[V] * sin_psi, u * sin_psi + s[V] * cos_psi)
-        };
-        let (dx0, dy0) = velocity(&start);
-        let (dx1, dy1) = velocity(&mid);
-        let (dx2, dy2) = velocity(&end);
-        z.fixed_rows_mut::<N_LINEAR>(0).copy_from(&end);
-        z[X] += self.step / 6.0 * (dx0 + 4.0 * dx1 + dx2);
-        z[Y] += self.step / 6.0 * (dy0 + 4.0 * dy1 + dy2);
+    /// Advances `z` over one step with steer `steer` (given at the step start) at speed u, with
+    /// `start` the heading of z's ψ; returns the end's heading (by `trig`). The states v…ψ are
+    /// exact; X, Y use Simpson's rule on the exact start, mid and end states.
+    #[inline]
+    pub fn advance(&self, z: &mut State, steer: &SteerPolynomial, u: f64, start: &Heading, trig: &mut Trig) -> Heading {
+        debug_assert_eq!(start.psi.to_bits(), z[PSI].to_bits());
+        let input = [z[0], z[1], z[2], z[3], z[4], steer.affine, steer.slope, steer.sine, steer.cosine];
+        let mut y = [0.0; N_ROWS];
+        for (column, &x) in self.columns[..N_LINEAR].iter().zip(&input) {
+            for (y, &c) in y.iter_mut().zip(column) {
+                *y += c * x;
+            }
+        }
+        for (column, &x) in self.columns[N_LINEAR..].iter().zip(&input[N_LINEAR..]) {
+            // The steer generator is mostly zero but for one part (a hold, a ramp, a sine).
+            if x != 0.0 {
+                for (y, &c) in y.iter_mut().zip(column) {
+                    *y += c * x;
+                }
+            }
+        }
+        let (sin_mid, cos_mid) = start.near(y[MID_PSI]);
+        let end = Heading::of(y[PSI], trig);
+        let dx = (u * start.cos - z[V] * start.sin) + 4.0 * (u * cos_mid - y[MID_V] * sin_mid) + (u * end.cos - y[V] * end.sin);
+        let dy = (u * start.sin + z[V] * start.cos) + 4.0 * (u * sin_mid + y[MID_V] * cos_mid) + (u * end.sin + y[V] * end.cos);
+        z.fixed_rows_mut::<N_LINEAR>(0).copy_from_slice(&y[..N_LINEAR]);
+        z[X] += self.step / 6.0 * dx;
+        z[Y] += self.step / 6.0 * dy;
+        end
+    }
+}
+
+/// The system augmented with the steer generator, for the pieces of a step split at a kink: they
+/// have odd lengths that a cache would not serve, so they are advanced by the Taylor series of
+/// the exponential applied to the state (matrix–vector products) instead of a new exponential.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Augmented {
+    rows: [[f64; N_AUGMENTED]; N_AUGMENTED],
+    /// Largest absolute row sum (the ∞-norm).
+    norm: f64,
+}
+
+/// The series is used while ‖A‖∞·τ ≤ this: its terms then fall at least as fast as 1/k!, and the
+/// sum loses at most a factor e to cancellation.
+const SERIES_LIMIT: f64 = 1.0;
+/// Enough terms for the limit: 1/25! ≈ 6e-26.
+const SERIES_TERMS: usize = 25;
+
+impl Augmented {
+    /// The augmented matrix of `system` (the one `Discretization::new` exponentiates).
+    pub fn new(system: &LinearSystem) -> Self {
+        let mut rows = [[0.0; N_AUGMENTED]; N_AUGMENTED];
+        for (i, row) in rows.iter_mut().enumerate().take(N_LINEAR) {
+            for j in 0..N_LINEAR {
+                row[j] = system.f[(i, j)];
+            }
+            // δ = affine + sine drives the vehicle through G.
+            row[N_LINEAR] = system.g[i];
+            row[N_LINEAR + 2] = system.g[i];
+        }
+        rows[N_LINEAR][N_LINEAR + 1] = 1.0;
+        rows[N_LINEAR + 2][N_LINEAR + 3] = SINE_OMEGA;
+        rows[N_LINEAR + 3][N_LINEAR + 2] = -SINE_OMEGA;
+        let norm = rows.iter().map(|row| row.iter().map(|a| a.abs()).sum::<f64>()).fold(0.0, f64::max);
+        Self { rows, norm }
+    }
+
+    /// `Discretization::new(system, tau, u).advance(…)` to rounding, by the series, when τ is
+    /// short enough for it (else None: the caller takes the exponential).
+    pub fn advance(&self, z: &mut State, steer: &SteerPolynomial, u: f64, tau: f64, start: &Heading, trig: &mut Trig) -> Option<Heading> {
+        if !(self.norm * tau <= SERIES_LIMIT) {
+            return None;
+        }
+        let x0 = [z[0], z[1], z[2], z[3], z[4], steer.affine, steer.slope, steer.sine, steer.cosine];
+        // term_k = (τ·A)^k·x0 / k!; the end sums them, the midpoint sums term_k / 2^k.
+        let (mut term, mut end, mut mid) = (x0, x0, x0);
+        let mut half_power = 1.0;
+        for k in 1..=SERIES_TERMS {
+            let scale = tau / k as f64;
+            let mut next = [0.0; N_AUGMENTED];
+            for (value, row) in next.iter_mut().zip(&self.rows) {
+                *value = scale * row.iter().zip(&term).map(|(a, x)| a * x).sum::<f64>();
+            }
+            term = next;
+            half_power *= 0.5;
+            let mut largest: f64 = 0.0;
+            for i in 0..N_AUGMENTED {
+                end[i] += term[i];
+                mid[i] += half_power * term[i];
+                largest = largest.max(term[i].abs());
+            }
+            if largest == 0.0 || largest <= 1e-18 * end.iter().fold(0.0, |m: f64, x| m.max(x.abs())) {
+                break;
+            }
+        }
+        let (sin_mid, cos_mid) = start.near(mid[PSI]);
+        let finish = Heading::of(end[PSI], trig);
+        let dx = (u * start.cos - z[V] * start.sin) + 4.0 * (u * cos_mid - mid[V] * sin_mid) + (u * finish.cos - end[V] * finish.sin);
+        let dy = (u * start.sin + z[V] * start.cos) + 4.0 * (u * sin_mid + mid[V] * cos_mid) + (u * finish.sin + end[V] * finish.cos);
+        z.fixed_rows_mut::<N_LINEAR>(0).copy_from_slice(&end[..N_LINEAR]);
+        z[X] += tau / 6.0 * dx;
+        z[Y] += tau / 6.0 * dy;
+        Some(finish)
     }
 }
 
@@ -112,4 +299,96 @@ pub fn rk4_step(vehicle: &Vehicle, z: &mut State, t: f64, h: f64, u: f64, steer:
     let k3 = f(t + 0.5 * h, &(*z + k2 * (0.5 * h)));
     let k4 = f(t + h, &(*z + k3 * h));
     *z += (k1 + k2 * 2.0 + k3 * 2.0 + k4) * (h / 6.0);
+}
+
+/// `rk4_step` with its first stage `k1` (the derivative at z, whose ψ has heading `start`) and
+/// the steer at the midpoint and end given; the stages' sin ψ and cos ψ come from `start` by
+/// angle addition.
+#[inline]
+pub fn rk4_step_from(vehicle: &Vehicle, z: &mut State, h: f64, u: f64, k1: &State, start: &Heading, steer_mid: f64, steer_end: f64) {
+    let f = |state: &State, delta: f64| {
+        let (sin_psi, cos_psi) = start.near(state[PSI]);
+        vehicle.derivative_and_forces_with_heading(state, delta, u, sin_psi, cos_psi).0
+    };
+    let k2 = f(&(*z + k1 * (0.5 * h)), steer_mid);
+    let k3 = f(&(*z + k2 * (0.5 * h)), steer_mid);
+    let k4 = f(&(*z + k3 * h), steer_end);
+    *z += (k1 + k2 * 2.0 + k3 * 2.0 + k4) * (h / 6.0);
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn trig_matches_the_libm_to_rounding() {
+        let mut trig = Trig::default();
+        for k in -20_000..20_000 {
+            let x = k as f64 * 0.013_7 + 1e-3 * (k as f64).sin();
+            let (s, c) = trig.sin_cos(x);
+            let (s_ref, c_ref) = x.sin_cos();
+            assert!((s - s_ref).abs() <= 4e-16 && (c - c_ref).abs() <= 4e-16, "{x}: {s} {c} vs {s_ref} {c_ref}");
+            // The result depends on x alone.
+            assert_eq!((s, c), Trig::default().sin_cos(x));
+        }
+        for x in [1e-300, -1e-20, 1e300, f64::NAN, f64::INFINITY] {
+            let (s, c) = trig.sin_cos(x);
+            let (s_ref, c_ref) = x.sin_cos();
+            assert!(s.to_bits() == s_ref.to_bits() || (s - s_ref).abs() <= 4e-16 * s_ref.abs().max(1e-300), "{x}: {s} vs {s_ref}");
+            assert!(c.to_bits() == c_ref.to_bits() || (c - c_ref).abs() <= 4e-16, "{x}: {c} vs {c_ref}");
+        }
+    }
+
+    #[test]
+    fn angle_addition_matches_the_libm_to_rounding() {
+        for &psi in &[0.0, 0.3, -1.2, 3.0, 40.0, -1234.5] {
+            let start = Heading::of(psi, &mut Trig::default());
+            for &d in &[0.0, 1e-9, -3e-5, 2e-3, -0.04, 0.0999, 0.5] {
+                let (s, c) = start.near(psi + d);
+                let (s_ref, c_ref) = (psi + d).sin_cos();
+                assert!((s - s_ref).abs() <= 4e-16 && (c - c_ref).abs() <= 4e-16, "ψ {psi} + {d}: {s} {c} vs {s_ref} {c_ref}");
+            }
+        }
+    }
+
+    #[test]
+    fn series_matches_the_exponential_for_kink_pieces() {
+        use super::super::analysis::linear_system;
+        use super::super::parameters::Parameters;
+        for (roll_dof, u) in [(true, 26.8), (false, 26.8), (true, 1.0), (true, 60.0)] {
+            let vehicle = Vehicle::new(&Parameters { roll_dof, ..Parameters::default() }).unwrap();
+            let system = linear_system(&vehicle, u);
+            let augmented = Augmented::new(&system);
+            let mut z0 = State::zeros();
+            (z0[0], z0[1], z0[2], z0[3], z0[4], z0[5], z0[6]) = (0.3, -0.2, 0.05, -0.01, 0.7, 10.0, -3.0);
+            let steer = SteerPolynomial { affine: 0.01, slope: 0.3, sine: 0.02, cosine: -0.015 };
+            for tau in [1e-6, 3.7e-4, 1e-3, 1.0 / augmented.norm] {
+                let start = Heading::of(z0[PSI], &mut Trig::default());
+                let (mut exact, mut series) = (z0, z0);
+                Discretization::new(&system, tau, u).advance(&mut exact, &steer, u, &start, &mut Trig::default());
+                augmented.advance(&mut series, &steer, u, tau, &start, &mut Trig::default()).expect("short enough");
+                for i in 0..7 {
+                    let scale = exact[i].abs().max(1e-3);
+                    assert!((series[i] - exact[i]).abs() <= 1e-13 * scale, "roll {roll_dof}, u {u}, τ {tau}: state {i}: {} vs {}", series[i], exact[i]);
+                }
+            }
+            assert!(augmented.advance(&mut z0.clone(), &steer, u, 2.0 / augmented.norm, &Heading::ZERO, &mut Trig::default()).is_none());
+        }
+    }
+
+    #[test]
+    fn advanced_steer_matches_the_segment() {
+        use super::super::maneuver::{Segment, Shape};
+        let sine = Segment { start: 1.0, shape: Shape::Sine { amplitude: 0.03, origin: 1.0 } };
+        let ramp = Segment { start: 1.0, shape: Shape::Affine { value: 0.01, slope: 0.6 } };
+        for segment in [sine, ramp] {
+            for &(t, tau) in &[(1.0, 5e-4), (1.3, 1e-3), (2.0, 0.01), (1.7, 0.2)] {
+                let got = advance_steer(&segment.polynomial_at(t), tau);
+                let want = segment.polynomial_at(t + tau);
+                for (g, w) in [(got.affine, want.affine), (got.sine, want.sine), (got.cosine, want.cosine)] {
+                    assert!((g - w).abs() <= 1e-15, "{segment:?} at {t} + {tau}: {got:?} vs {want:?}");
+                }
+            }
+        }
+    }
 }

@@ -70,3 +70,38 @@ pub struct Diagnostics {
 pub const LATERAL_ACCELERATION_LIMIT_G: f64 = 0.5;
 /// Attack angles above this are outside the linear tire model's range, rad (SPEC §8).
 pub const ATTACK_ANGLE_LIMIT: f64 = 0.1;
+
+impl Outputs {
+    /// Whether every value is finite (neither infinite nor NaN). Branch-free: x·0 is 0 for a
+    /// finite x and NaN otherwise, summed in four independent lanes.
+    pub fn all_finite(&self) -> bool {
+        let values = [
+            self.v, self.r, self.p, self.phi, self.beta, self.a_y, self.psi, self.x, self.y, self.delta_applied,
+            self.delta_sw, self.alpha1, self.alpha2, self.fz_fl, self.fz_fr, self.fz_rl, self.fz_rr, self.c1, self.c2,
+            self.fy1, self.fy2, self.yaw_gain_ss, self.max_eig_real,
+        ];
+        let mut lanes = [0.0; 4];
+        for chunk in values.chunks(4) {
+            for (lane, &x) in lanes.iter_mut().zip(chunk) {
+                *lane += x * 0.0;
+            }
+        }
+        (lanes[0] + lanes[1]) + (lanes[2] + lanes[3]) == 0.0
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn all_finite_finds_any_infinite_or_nan_value() {
+        assert!(Outputs::default().all_finite());
+        for bad in [f64::INFINITY, f64::NEG_INFINITY, f64::NAN] {
+            assert!(!Outputs { fz_rr: bad, ..Outputs::default() }.all_finite());
+            assert!(!Outputs { v: bad, ..Outputs::default() }.all_finite());
+            assert!(!Outputs { max_eig_real: bad, ..Outputs::default() }.all_finite());
+        }
+        assert!(Outputs { x: f64::MAX, y: -f64::MAX, a_y: -0.0, ..Outputs::default() }.all_finite());
+    }
+}

@@ -4,7 +4,10 @@
 //! - `model-description`: regenerate the checked-in `modelDescription/modelDescription.xml`.
 //! - `test`: every test (Rust unit and FMI tests, the packaged FMU through fmpy, `fmpy validate`).
 //! - `demo`: build the FMU, run the report's maneuver through fmpy, plot it, print the gain table.
+//! - `fuzz [seconds]`: run each cargo-fuzz target for that long (default 60); findings become
+//!   regression inputs that `cargo test` replays.
 
+mod fuzz;
 mod package;
 mod setup;
 
@@ -14,7 +17,7 @@ use std::process::{Command, ExitCode};
 /// A task's failure, printed before a non-zero exit.
 type TaskResult = Result<(), String>;
 
-const USAGE: &str = "usage: cargo xtask <fmu | model-description | test | demo>";
+const USAGE: &str = "usage: cargo xtask <fmu | model-description | test | demo | fuzz [seconds]>";
 
 fn main() -> ExitCode {
     let args: Vec<String> = std::env::args().skip(1).collect();
@@ -23,6 +26,7 @@ fn main() -> ExitCode {
         Some("model-description") => model_description(),
         Some("test") => test(),
         Some("demo") => demo(&args[1..]),
+        Some("fuzz") => fuzz::fuzz(args.get(1).and_then(|s| s.parse().ok()).unwrap_or(60)),
         _ => Err(USAGE.to_string()),
     };
     match result {
@@ -75,6 +79,7 @@ fn test() -> TaskResult {
     // The second importer (rust-fmi) loads the packaged archive, so it runs after packaging.
     run(cargo().args(["test", "--quiet", "--test", "rust_fmi_importer", "--", "--ignored"]).env("VEHICLE_FMU", &fmu))?;
     let python = setup::ensure_venv()?;
+    setup::ensure_valgrind()?;
     run(Command::new(&python).args(["-m", "fmpy", "validate"]).arg(&fmu))?;
     run(Command::new(&python)
         .args(["-m", "pytest", "tests/python", "-q", "-p", "no:cacheprovider"])

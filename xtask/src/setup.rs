@@ -62,6 +62,21 @@ pub fn ensure_libclang() -> Result<(), String> {
     }
 }
 
+/// The memory test runs under valgrind memcheck: install Debian's `valgrind` when it is missing.
+pub fn ensure_valgrind() -> Result<(), String> {
+    let present = || Command::new("valgrind").arg("--version").output().is_ok_and(|o| o.status.success());
+    if present() {
+        return Ok(());
+    }
+    eprintln!("xtask: valgrind is missing (the memory test runs under it); installing it with apt");
+    apt_install(&["valgrind"])?;
+    if present() {
+        Ok(())
+    } else {
+        Err("valgrind was installed but does not run".into())
+    }
+}
+
 /// The venv's Python with `python/requirements.txt` installed; creates or updates the venv in
 /// `target/venv` when the requirements changed.
 pub fn ensure_venv() -> Result<PathBuf, String> {
