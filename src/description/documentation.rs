@@ -267,7 +267,15 @@ fn capability_rows() -> Vec<[String; 3]> {
     ]
 }
 
-/// The documentation page.
+/// The fmpy examples of the capabilities: Model Exchange, a rollout from a saved state, a
+/// linearisation with directional derivatives.
+const EXAMPLES: [(&str, &str); 3] = [
+    ("Model Exchange with CVode", include_str!("../../python/examples/model_exchange.py")),
+    ("Save and restore the FMU state for a rollout", include_str!("../../python/examples/rollout.py")),
+    ("Linearisation with directional derivatives", include_str!("../../python/examples/linearise.py")),
+];
+
+/// The whole documentation page.
 pub fn documentation_html() -> String {
     let version = env!("CARGO_PKG_VERSION");
     let mut page = String::new();
@@ -283,6 +291,12 @@ pub fn documentation_html() -> String {
         &["model description attribute", "value", "meaning"],
         capability_rows().into_iter().map(Vec::from),
     );
+
+    heading(&mut page, "examples", "Examples through fmpy");
+    // The scripts themselves (python/examples), run by tests/python/test_examples.py.
+    for (title, script) in EXAMPLES {
+        let _ = writeln!(page, "<h3>{}</h3>\n<pre>{}</pre>", escape_html(title), escape_html(script));
+    }
 
     heading(&mut page, "conventions", "Conventions");
     let _ = writeln!(page, "<ul>");
