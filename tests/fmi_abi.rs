@@ -3,118 +3,28 @@
 //! message passed as a format string would show here.
 
 use std::ffi::{c_void, CStr, CString};
-use std::sync::{Mutex, OnceLock};
 
-mod support;
+#[path = "support/importer.rs"]
+mod importer;
 
 use fmi_sys::fmi2::*;
+use importer::{callbacks, messages, vr, Fmu};
 use vehicle::fmi::ffi::*;
 use vehicle::fmi::guid::GUID;
-use vehicle::fmi::variables::{by_name, VARIABLES};
+use vehicle::fmi::variables::VARIABLES;
 use vehicle::model::parameters::Parameters;
 use vehicle::model::simulation::{Inputs, Simulation};
 
-/// Messages seen by the logger: (instance name, level, message).
-static MESSAGES: Mutex<Vec<(String, log::Level, String)>> = Mutex::new(Vec::new());
+/// This suite instantiates with a file: URI whose path has an escaped space.
+const RESOURCE_LOCATION: &CStr = c"file:///tmp/a%20b";
 
-struct Recorder;
-
-impl log::Log for Recorder {
-    fn enabled(&self, _: &log::Metadata) -> bool {
-        true
-    }
-    fn log(&self, record: &log::Record) {
-        MESSAGES.lock().unwrap().push((record.target().to_string(), record.level(), record.args().to_string()));
-    }
-    fn flush(&self) {}
+fn try_new(name: &str, kind: fmi2Type, guid: &str, logging_on: bool) -> Option<Fmu> {
+    Fmu::try_instantiate(name, kind, guid, Some(RESOURCE_LOCATION), logging_on)
 }
 
-fn install_recorder() {
-    static ONCE: OnceLock<()> = OnceLock::new();
-    ONCE.get_or_init(|| {
-        log::set_logger(&Recorder).unwrap();
-        log::set_max_level(log::LevelFilter::Trace);
-    });
-}
-
-/// The messages logged for one instance name.
-fn messages(instance: &str) -> Vec<String> {
-    MESSAGES.lock().unwrap().iter().filter(|(name, ..)| name == instance).map(|(_, _, m)| m.clone()).collect()
-}
-
-fn callbacks() -> fmi2CallbackFunctions {
-    install_recorder();
-    support::logging_callbacks()
-}
-
-/// An FMU instance, freed on drop.
-struct Fmu {
-    c: fmi2Component,
-    name: String,
-    _callbacks: Box<fmi2CallbackFunctions>,
-}
-
-impl Fmu {
-    fn try_new(name: &str, kind: fmi2Type, guid: &str, logging_on: bool) -> Option<Fmu> {
-        let callbacks = Box::new(callbacks());
-        let c_name = CString::new(name).unwrap();
-        let c_guid = CString::new(guid).unwrap();
-        let c = fmi2Instantiate(c_name.as_ptr(), kind, c_guid.as_ptr(), c"file:///tmp/a%20b".as_ptr(), &*callbacks, 0, logging_on as i32);
-        (!c.is_null()).then(|| Fmu { c, name: name.into(), _callbacks: callbacks })
-    }
-
-    fn new(name: &str) -> Fmu {
-        Self::try_new(name, fmi2Type_fmi2CoSimulation, GUID, false).expect("instantiates")
-    }
-
-    /// Setup, initialization mode and exit, at t = 0, with no stop time.
-    fn initialize(&self) -> fmi2Status {
-        assert_eq!(fmi2SetupExperiment(self.c, 0, 0.0, 0.0, 0, 0.0), fmi2Status_fmi2OK);
-        assert_eq!(fmi2EnterInitializationMode(self.c), fmi2Status_fmi2OK);
-        fmi2ExitInitializationMode(self.c)
-    }
-
-    fn vr(name: &str) -> u32 {
-        by_name(name).unwrap_or_else(|| panic!("no variable {name}")).value_reference
-    }
-
-    fn set_real(&self, name: &str, value: f64) -> fmi2Status {
-        fmi2SetReal(self.c, &Self::vr(name), 1, &value)
-    }
-
-    fn get_real(&self, name: &str) -> f64 {
-        let mut value = f64::NAN;
-        assert_eq!(fmi2GetReal(self.c, &Self::vr(name), 1, &mut value), fmi2Status_fmi2OK, "get {name}");
-        value
-    }
-
-    fn set_integer(&self, name: &str, value: i32) -> fmi2Status {
-        fmi2SetInteger(self.c, &Self::vr(name), 1, &value)
-    }
-
-    fn set_boolean(&self, name: &str, value: bool) -> fmi2Status {
-        fmi2SetBoolean(self.c, &Self::vr(name), 1, &(value as i32))
-    }
-
-    fn run(&self, steps: usize, h: f64) -> fmi2Status {
-        for k in 0..steps {
-            let status = fmi2DoStep(self.c, k as f64 * h, h, 1);
-            if status != fmi2Status_fmi2OK {
-                return status;
-            }
-        }
-        fmi2Status_fmi2OK
-    }
-
-    fn logged(&self) -> String {
-        messages(&self.name).join("\n")
-    }
-}
-
-impl Drop for Fmu {
-    fn drop(&mut self) {
-        fmi2FreeInstance(self.c);
-    }
+/// A co-simulation instance with loggingOn = false.
+fn new(name: &str) -> Fmu {
+    try_new(name, fmi2Type_fmi2CoSimulation, GUID, false).expect("instantiates")
 }
 
 #[test]
@@ -125,25 +35,25 @@ fn platform_and_version() {
 
 #[test]
 fn instantiate_refuses_bad_arguments_with_a_message() {
-    assert!(Fmu::try_new("wrong-guid", fmi2Type_fmi2CoSimulation, "{not-the-guid}", false).is_none());
-    assert!(messages("wrong-guid").iter().any(|m| m.contains("fmuGUID") && m.contains("{not-the-guid}")));
-    assert!(Fmu::try_new("unknown-type", 7, GUID, false).is_none());
-    assert!(messages("unknown-type").iter().any(|m| m.contains("fmuType = 7")));
-    assert!(Fmu::try_new("model-exchange", fmi2Type_fmi2ModelExchange, GUID, false).is_some());
-    assert!(Fmu::try_new("  ", fmi2Type_fmi2CoSimulation, GUID, false).is_none());
+    assert!(try_new("wrong-guid", fmi2Type_fmi2CoSimulation, "{not-the-guid}", false).is_none());
+    assert!(messages("wrong-guid").iter().any(|m| m.text.contains("fmuGUID") && m.text.contains("{not-the-guid}")));
+    assert!(try_new("unknown-type", 7, GUID, false).is_none());
+    assert!(messages("unknown-type").iter().any(|m| m.text.contains("fmuType = 7")));
+    assert!(try_new("model-exchange", fmi2Type_fmi2ModelExchange, GUID, false).is_some());
+    assert!(try_new("  ", fmi2Type_fmi2CoSimulation, GUID, false).is_none());
     let cb = callbacks();
     assert!(fmi2Instantiate(std::ptr::null(), fmi2Type_fmi2CoSimulation, c"x".as_ptr(), std::ptr::null(), &cb, 0, 0).is_null());
     assert!(fmi2Instantiate(c"a".as_ptr(), fmi2Type_fmi2CoSimulation, std::ptr::null(), std::ptr::null(), &cb, 0, 0).is_null());
     assert!(fmi2Instantiate(c"a".as_ptr(), fmi2Type_fmi2CoSimulation, c"x".as_ptr(), std::ptr::null(), std::ptr::null(), 0, 0).is_null());
     let no_logger = fmi2CallbackFunctions { logger: None, ..callbacks() };
-    let guid = CString::new(GUID).unwrap();
+    let guid = importer::guid();
     assert!(fmi2Instantiate(c"a".as_ptr(), fmi2Type_fmi2CoSimulation, guid.as_ptr(), std::ptr::null(), &no_logger, 0, 0).is_null());
     fmi2FreeInstance(std::ptr::null_mut());
 }
 
 #[test]
 fn default_run_matches_the_model_bit_for_bit() {
-    let fmu = Fmu::new("default-run");
+    let fmu = new("default-run");
     assert_eq!(fmu.initialize(), fmi2Status_fmi2OK);
     assert_eq!(fmu.run(5000, 1e-3), fmi2Status_fmi2OK);
     let mut sim = Simulation::new(&Parameters::default(), 0.0).unwrap();
@@ -165,7 +75,7 @@ fn default_run_matches_the_model_bit_for_bit() {
 
 #[test]
 fn every_variable_is_readable_after_initialization() {
-    let fmu = Fmu::new("read-all");
+    let fmu = new("read-all");
     assert_eq!(fmu.initialize(), fmi2Status_fmi2OK);
     for v in VARIABLES.iter() {
         let status = match v.binding.base_type() {
@@ -185,7 +95,7 @@ fn every_variable_is_readable_after_initialization() {
 
 #[test]
 fn illegal_call_sequence_is_an_error_naming_call_and_state() {
-    let fmu = Fmu::new("sequence");
+    let fmu = new("sequence");
     assert_eq!(fmi2DoStep(fmu.c, 0.0, 1e-3, 1), fmi2Status_fmi2Error);
     let log = fmu.logged();
     assert!(log.contains("fmi2DoStep") && log.contains("Instantiated"), "{log}");
@@ -199,7 +109,7 @@ fn illegal_call_sequence_is_an_error_naming_call_and_state() {
 
 #[test]
 fn unknown_value_references_are_errors() {
-    let fmu = Fmu::new("unknown-vr");
+    let fmu = new("unknown-vr");
     assert_eq!(fmu.initialize(), fmi2Status_fmi2OK);
     let mut x = 0.0;
     assert_eq!(fmi2GetReal(fmu.c, &9999, 1, &mut x), fmi2Status_fmi2Error);
@@ -210,7 +120,7 @@ fn unknown_value_references_are_errors() {
 
 #[test]
 fn null_arrays_are_refused_unless_empty() {
-    let fmu = Fmu::new("null-arrays");
+    let fmu = new("null-arrays");
     assert_eq!(fmu.initialize(), fmi2Status_fmi2OK);
     assert_eq!(fmi2GetReal(fmu.c, std::ptr::null(), 0, std::ptr::null_mut()), fmi2Status_fmi2OK);
     assert_eq!(fmi2SetReal(fmu.c, std::ptr::null(), 0, std::ptr::null()), fmi2Status_fmi2OK);
@@ -221,7 +131,7 @@ fn null_arrays_are_refused_unless_empty() {
 
 /// A value set before initialization that a rule refuses, at the call or at ExitInitializationMode.
 fn assert_refused(case: &str, set: impl Fn(&Fmu) -> fmi2Status, variable: &str) {
-    let fmu = Fmu::new(case);
+    let fmu = new(case);
     let status = match set(&fmu) {
         status if status == fmi2Status_fmi2OK => fmu.initialize(),
         refused => refused,
@@ -259,13 +169,13 @@ fn bad_input_is_refused_naming_variable_value_and_rule() {
 #[test]
 fn bad_steps_are_refused() {
     for (case, tc, h) in [("step-zero", 0.0, 0.0), ("step-negative", 0.0, -1e-3), ("step-nan", 0.0, f64::NAN), ("wrong-point", 0.5, 1e-3)] {
-        let fmu = Fmu::new(case);
+        let fmu = new(case);
         assert_eq!(fmu.initialize(), fmi2Status_fmi2OK);
         assert_eq!(fmi2DoStep(fmu.c, tc, h, 1), fmi2Status_fmi2Error, "{case}");
         assert!(fmu.logged().contains("fmi2DoStep"), "{case}");
     }
     // A communication point that differs in its last bits is the same point.
-    let fmu = Fmu::new("jitter");
+    let fmu = new("jitter");
     assert_eq!(fmu.initialize(), fmi2Status_fmi2OK);
     assert_eq!(fmi2DoStep(fmu.c, 0.0, 0.1, 1), fmi2Status_fmi2OK);
     assert_eq!(fmi2DoStep(fmu.c, 0.1 + 1e-15, 0.1, 1), fmi2Status_fmi2OK);
@@ -273,7 +183,7 @@ fn bad_steps_are_refused() {
 
 #[test]
 fn stepping_past_the_stop_time_is_an_error() {
-    let fmu = Fmu::new("stop-time");
+    let fmu = new("stop-time");
     assert_eq!(fmi2SetupExperiment(fmu.c, 0, 0.0, 0.0, 1, 1.0), fmi2Status_fmi2OK);
     assert_eq!(fmi2EnterInitializationMode(fmu.c), fmi2Status_fmi2OK);
     assert_eq!(fmi2ExitInitializationMode(fmu.c), fmi2Status_fmi2OK);
@@ -284,7 +194,7 @@ fn stepping_past_the_stop_time_is_an_error() {
 
 #[test]
 fn unstable_vehicle_discards_the_step_and_keeps_finite_outputs() {
-    let fmu = Fmu::new("unstable");
+    let fmu = new("unstable");
     assert_eq!(fmu.set_real("eps1", -0.2), fmi2Status_fmi2OK);
     assert_eq!(fmu.set_real("eps2", 0.2), fmi2Status_fmi2OK);
     assert_eq!(fmu.set_real("C_r", 5000.0), fmi2Status_fmi2OK);
@@ -301,11 +211,11 @@ fn unstable_vehicle_discards_the_step_and_keeps_finite_outputs() {
 
 #[test]
 fn structural_parameters_are_fixed_after_initialization_and_tunables_are_not() {
-    let fmu = Fmu::new("variability");
+    let fmu = new("variability");
     assert_eq!(fmu.set_boolean("roll_dof", false), fmi2Status_fmi2OK);
     assert_eq!(fmu.initialize(), fmi2Status_fmi2OK);
     let mut roll = 1;
-    assert_eq!(fmi2GetBoolean(fmu.c, &Fmu::vr("roll_dof"), 1, &mut roll), fmi2Status_fmi2OK);
+    assert_eq!(fmi2GetBoolean(fmu.c, &vr("roll_dof"), 1, &mut roll), fmi2Status_fmi2OK);
     assert_eq!(roll, 0);
     assert!((fmu.get_real("K_us") - 2.383581e-3).abs() < 1e-8, "2-DoF K_us");
     assert_eq!(fmu.set_real("eps2", 0.0), fmi2Status_fmi2OK);
@@ -317,13 +227,13 @@ fn structural_parameters_are_fixed_after_initialization_and_tunables_are_not() {
 
 #[test]
 fn two_instances_are_independent() {
-    let a = Fmu::new("instance-a");
-    let b = Fmu::new("instance-b");
+    let a = new("instance-a");
+    let b = new("instance-b");
     assert_eq!(b.set_real("u", 13.4112), fmi2Status_fmi2OK);
     assert_eq!(a.initialize(), fmi2Status_fmi2OK);
     assert_eq!(b.initialize(), fmi2Status_fmi2OK);
     assert_eq!(a.run(3000, 1e-3), fmi2Status_fmi2OK);
-    let alone = Fmu::new("instance-alone");
+    let alone = new("instance-alone");
     assert_eq!(alone.initialize(), fmi2Status_fmi2OK);
     assert_eq!(alone.run(3000, 1e-3), fmi2Status_fmi2OK);
     assert_eq!(b.run(3000, 1e-3), fmi2Status_fmi2OK);
@@ -333,7 +243,7 @@ fn two_instances_are_independent() {
 
 #[test]
 fn reset_restores_start_values_and_reruns_identically() {
-    let fmu = Fmu::new("reset");
+    let fmu = new("reset");
     assert_eq!(fmu.set_real("u", 13.4112), fmi2Status_fmi2OK);
     assert_eq!(fmu.initialize(), fmi2Status_fmi2OK);
     assert_eq!(fmu.run(2000, 1e-3), fmi2Status_fmi2OK);
@@ -342,7 +252,7 @@ fn reset_restores_start_values_and_reruns_identically() {
     assert_eq!(fmu.get_real("u"), 26.8224);
     assert_eq!(fmu.get_real("r"), 0.0);
     assert_eq!(fmu.run(2000, 1e-3), fmi2Status_fmi2OK);
-    let fresh = Fmu::new("reset-fresh");
+    let fresh = new("reset-fresh");
     assert_eq!(fresh.initialize(), fmi2Status_fmi2OK);
     assert_eq!(fresh.run(2000, 1e-3), fmi2Status_fmi2OK);
     assert_eq!(fmu.get_real("r"), fresh.get_real("r"));
@@ -350,7 +260,7 @@ fn reset_restores_start_values_and_reruns_identically() {
 
 #[test]
 fn log_text_with_percent_signs_is_never_a_format() {
-    let fmu = Fmu::new("percent");
+    let fmu = new("percent");
     let category = CString::new("log%s%n%d#").unwrap();
     let categories = [category.as_ptr()];
     assert_eq!(fmi2SetDebugLogging(fmu.c, 1, 1, categories.as_ptr()), fmi2Status_fmi2Error);
@@ -360,14 +270,14 @@ fn log_text_with_percent_signs_is_never_a_format() {
 
 #[test]
 fn debug_logging_enables_warnings() {
-    let fmu = Fmu::try_new("warnings", fmi2Type_fmi2CoSimulation, GUID, true).unwrap();
+    let fmu = try_new("warnings", fmi2Type_fmi2CoSimulation, GUID, true).unwrap();
     assert_eq!(fmu.set_real("maneuver_amplitude", 0.3), fmi2Status_fmi2OK);
     assert_eq!(fmu.initialize(), fmi2Status_fmi2OK);
     assert_eq!(fmu.run(3000, 1e-3), fmi2Status_fmi2OK);
     let log = fmu.logged();
     assert!(log.contains("|a_y| exceeds"), "{log}");
     assert_eq!(log.matches("|a_y| exceeds").count(), 1, "warned once");
-    let quiet = Fmu::new("no-warnings");
+    let quiet = new("no-warnings");
     assert_eq!(quiet.set_real("maneuver_amplitude", 0.3), fmi2Status_fmi2OK);
     assert_eq!(quiet.initialize(), fmi2Status_fmi2OK);
     assert_eq!(quiet.run(3000, 1e-3), fmi2Status_fmi2OK);
@@ -376,7 +286,7 @@ fn debug_logging_enables_warnings() {
 
 #[test]
 fn fmu_state_handles_are_checked_and_freeing_null_is_a_no_op() {
-    let fmu = Fmu::new("state-handles");
+    let fmu = new("state-handles");
     let mut state: fmi2FMUstate = std::ptr::null_mut::<c_void>();
     assert_eq!(fmi2FreeFMUstate(fmu.c, &mut state), fmi2Status_fmi2OK, "freeing NULL is a no-op");
     assert_eq!(fmi2GetFMUstate(fmu.c, &mut state), fmi2Status_fmi2OK);

@@ -2,15 +2,14 @@
 //! in the per-step path), counted by a global allocator around the calls.
 
 use std::alloc::{GlobalAlloc, Layout, System};
-use std::ffi::CString;
 use std::sync::atomic::{AtomicUsize, Ordering};
 
-mod support;
+#[path = "support/importer.rs"]
+mod importer;
 
 use fmi_sys::fmi2::*;
+use importer::{vr, Fmu};
 use vehicle::fmi::ffi::*;
-use vehicle::fmi::guid::GUID;
-use vehicle::fmi::variables::by_name;
 
 struct Counting;
 
@@ -29,10 +28,6 @@ unsafe impl GlobalAlloc for Counting {
 #[global_allocator]
 static GLOBAL: Counting = Counting;
 
-fn vr(name: &str) -> u32 {
-    by_name(name).unwrap().value_reference
-}
-
 /// Allocations made by `body`.
 fn allocations(body: impl FnOnce()) -> usize {
     let before = ALLOCATIONS.load(Ordering::SeqCst);
@@ -41,22 +36,15 @@ fn allocations(body: impl FnOnce()) -> usize {
 }
 
 fn run(setup: &[(&str, i32)]) {
-    let callbacks = support::logging_callbacks();
-    let guid = CString::new(GUID).unwrap();
-    let c = fmi2Instantiate(c"alloc".as_ptr(), fmi2Type_fmi2CoSimulation, guid.as_ptr(), std::ptr::null(), &callbacks, 0, 0);
-    assert!(!c.is_null());
-    for (name, value) in setup {
-        let value = *value;
-        let status = if *name == "load_dependent_tires" {
-            fmi2SetBoolean(c, &vr(name), 1, &value)
-        } else {
-            fmi2SetInteger(c, &vr(name), 1, &value)
-        };
+    // loggingOn = false and every call succeeds: the importer's recorder is never called (it
+    // allocates only for a message), so all that is counted is the FMU's own allocations.
+    let fmu = Fmu::new("alloc");
+    for &(name, value) in setup {
+        let status = if name == "load_dependent_tires" { fmu.set_boolean(name, value != 0) } else { fmu.set_integer(name, value) };
         assert_eq!(status, fmi2Status_fmi2OK);
     }
-    assert_eq!(fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0), fmi2Status_fmi2OK);
-    assert_eq!(fmi2EnterInitializationMode(c), fmi2Status_fmi2OK);
-    assert_eq!(fmi2ExitInitializationMode(c), fmi2Status_fmi2OK);
+    assert_eq!(fmu.initialize(), fmi2Status_fmi2OK);
+    let c = fmu.c;
     let (r, u, k_phi_f) = (vr("r"), vr("u"), vr("K_phi_f"));
     let h = 1e-3;
     let mut value = 0.0;
@@ -75,7 +63,7 @@ fn run(setup: &[(&str, i32)]) {
         }
     });
     assert!(value.is_finite() && value != 0.0);
-    fmi2FreeInstance(c);
+    drop(fmu);
     assert_eq!(counted, 0, "allocations in 3000 steps with setup {setup:?}");
 }
 

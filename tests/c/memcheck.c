@@ -97,18 +97,23 @@ typedef fmi2Status fmi2NewDiscreteStatesTYPE(fmi2Component, fmi2EventInfo *);
 typedef fmi2Status fmi2EnterContinuousTimeModeTYPE(fmi2Component);
 typedef fmi2Status fmi2CompletedIntegratorStepTYPE(fmi2Component, fmi2Boolean, fmi2Boolean *, fmi2Boolean *);
 
-static struct {
-#define F(name) fmi2##name##TYPE *name;
-    F(Instantiate) F(FreeInstance) F(SetupExperiment) F(EnterInitializationMode) F(ExitInitializationMode)
-    F(Terminate) F(Reset) F(GetReal) F(SetReal) F(GetInteger) F(SetInteger) F(GetBoolean) F(SetBoolean)
-    F(GetString) F(SetString) F(DoStep) F(SetDebugLogging) F(GetFMUstate) F(SetFMUstate) F(FreeFMUstate)
-    F(SerializedFMUstateSize) F(SerializeFMUstate) F(DeSerializeFMUstate) F(GetRealStatus)
-    F(GetBooleanStatus) F(GetStatus) F(GetIntegerStatus) F(GetStringStatus) F(GetDirectionalDerivative)
-    F(SetRealInputDerivatives) F(GetRealOutputDerivatives) F(CancelStep) F(SetTime)
-    F(SetContinuousStates) F(GetContinuousStates) F(GetDerivatives) F(GetNominalsOfContinuousStates)
-    F(GetEventIndicators) F(EnterEventMode) F(NewDiscreteStates) F(EnterContinuousTimeMode)
+/* Every function the harness resolves, as F(name) for fmi2<name>: the table below and load(). */
+#define FMI2_FUNCTIONS(F)                                                                           \
+    F(Instantiate) F(FreeInstance) F(SetupExperiment) F(EnterInitializationMode)                    \
+    F(ExitInitializationMode) F(Terminate) F(Reset) F(GetReal) F(SetReal) F(GetInteger)             \
+    F(SetInteger) F(GetBoolean) F(SetBoolean) F(GetString) F(SetString) F(DoStep)                   \
+    F(SetDebugLogging) F(GetFMUstate) F(SetFMUstate) F(FreeFMUstate) F(SerializedFMUstateSize)      \
+    F(SerializeFMUstate) F(DeSerializeFMUstate) F(GetRealStatus) F(GetBooleanStatus) F(GetStatus)   \
+    F(GetIntegerStatus) F(GetStringStatus) F(GetDirectionalDerivative) F(SetRealInputDerivatives)   \
+    F(GetRealOutputDerivatives) F(CancelStep) F(SetTime) F(SetContinuousStates)                     \
+    F(GetContinuousStates) F(GetDerivatives) F(GetNominalsOfContinuousStates)                       \
+    F(GetEventIndicators) F(EnterEventMode) F(NewDiscreteStates) F(EnterContinuousTimeMode)         \
     F(CompletedIntegratorStep)
-#undef F
+
+static struct {
+#define FIELD(name) fmi2##name##TYPE *name;
+    FMI2_FUNCTIONS(FIELD)
+#undef FIELD
 } fmi;
 
 static unsigned long messages;
@@ -146,28 +151,25 @@ static const fmi2CallbackFunctions no_logger = {NULL, NULL, NULL, NULL, NULL};
         }                                                                                           \
     } while (0)
 
+/* The export `symbol` of `lib`; exits when it is missing. */
+static void *resolve(void *lib, const char *symbol) {
+    void *function = dlsym(lib, symbol);
+    if (!function) {
+        fprintf(stderr, "missing export %s\n", symbol);
+        exit(2);
+    }
+    return function;
+}
+
 static void load(const char *path) {
     void *lib = dlopen(path, RTLD_NOW | RTLD_LOCAL);
     if (!lib) {
         fprintf(stderr, "dlopen %s: %s\n", path, dlerror());
         exit(2);
     }
-#define F(name)                                                                                     \
-    fmi.name = (fmi2##name##TYPE *)dlsym(lib, "fmi2" #name);                                        \
-    if (!fmi.name) {                                                                                \
-        fprintf(stderr, "missing export fmi2" #name "\n");                                          \
-        exit(2);                                                                                    \
-    }
-    F(Instantiate) F(FreeInstance) F(SetupExperiment) F(EnterInitializationMode) F(ExitInitializationMode)
-    F(Terminate) F(Reset) F(GetReal) F(SetReal) F(GetInteger) F(SetInteger) F(GetBoolean) F(SetBoolean)
-    F(GetString) F(SetString) F(DoStep) F(SetDebugLogging) F(GetFMUstate) F(SetFMUstate) F(FreeFMUstate)
-    F(SerializedFMUstateSize) F(SerializeFMUstate) F(DeSerializeFMUstate) F(GetRealStatus)
-    F(GetBooleanStatus) F(GetStatus) F(GetIntegerStatus) F(GetStringStatus) F(GetDirectionalDerivative)
-    F(SetRealInputDerivatives) F(GetRealOutputDerivatives) F(CancelStep) F(SetTime)
-    F(SetContinuousStates) F(GetContinuousStates) F(GetDerivatives) F(GetNominalsOfContinuousStates)
-    F(GetEventIndicators) F(EnterEventMode) F(NewDiscreteStates) F(EnterContinuousTimeMode)
-    F(CompletedIntegratorStep)
-#undef F
+#define RESOLVE(name) fmi.name = (fmi2##name##TYPE *)resolve(lib, "fmi2" #name);
+    FMI2_FUNCTIONS(RESOLVE)
+#undef RESOLVE
     /* The library stays loaded until exit, as an importer keeps it for its instances. */
 }
 

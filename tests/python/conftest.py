@@ -86,6 +86,20 @@ class Vehicle:
 # FMU2Slave helpers (direct FMI calls with a recording logger)
 # ======================================================================================
 
+def set_values(fmu, variables_by_name, values):
+    """Sets {name: value} on an fmpy FMU2Model/FMU2Slave, one call per value by its type."""
+    for name, value in values.items():
+        v = variables_by_name[name]
+        if v.type == "Real":
+            fmu.setReal([v.valueReference], [float(value)])
+        elif v.type == "Integer":
+            fmu.setInteger([v.valueReference], [int(value)])
+        elif v.type == "Boolean":
+            fmu.setBoolean([v.valueReference], [bool(value)])
+        else:
+            raise TypeError(name)
+
+
 class Slave:
     """An FMU2Slave whose logger appends (status, category, message) to self.messages."""
 
@@ -117,16 +131,7 @@ class Slave:
         self.fmu.instantiate(callbacks=cb, loggingOn=logging_on)
 
     def set(self, values):
-        for name, value in values.items():
-            v = self.vars[name]
-            if v.type == "Real":
-                self.fmu.setReal([v.valueReference], [float(value)])
-            elif v.type == "Integer":
-                self.fmu.setInteger([v.valueReference], [int(value)])
-            elif v.type == "Boolean":
-                self.fmu.setBoolean([v.valueReference], [bool(value)])
-            else:
-                raise TypeError(name)
+        set_values(self.fmu, self.vars, values)
 
     def get(self, names):
         return np.array([self.fmu.getReal([self.vars[n].valueReference])[0] for n in names])

@@ -19,7 +19,7 @@ import numpy as np
 import pytest
 
 import spec_numbers as S
-from conftest import half_unit, params, state_space
+from conftest import half_unit, params, set_values, state_space
 
 NX = 7
 STATES = ["v", "r", "p", "phi", "psi", "x", "y"]
@@ -45,14 +45,7 @@ class Model:
         self.fmu = cls(guid=md.guid, unzipDirectory=str(unzipdir), modelIdentifier="vehicle", instanceName=name)
         self.fmu.instantiate(loggingOn=False)
         self.fmu.setupExperiment(startTime=0.0)
-        for n, value in (values or {}).items():
-            v = self.vars[n]
-            if v.type == "Real":
-                self.fmu.setReal([v.valueReference], [float(value)])
-            elif v.type == "Integer":
-                self.fmu.setInteger([v.valueReference], [int(value)])
-            else:
-                self.fmu.setBoolean([v.valueReference], [bool(value)])
+        set_values(self.fmu, self.vars, values or {})
         self.fmu.enterInitializationMode()
         self.fmu.exitInitializationMode()
         if kind == "me":

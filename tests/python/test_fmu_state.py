@@ -17,6 +17,8 @@ from ctypes import byref, c_double
 import numpy as np
 import pytest
 
+from conftest import set_values
+
 OUT = ["v", "r", "p", "phi", "psi", "x", "y", "a_y", "beta", "delta_applied", "alpha1", "alpha2",
        "Fz_fl", "Fz_fr", "Fz_rl", "Fz_rr", "C1", "C2", "Fy1", "Fy2", "yaw_gain_ss", "max_eig_real"]
 NX = 7
@@ -66,14 +68,7 @@ class Instance:
 
     # ---- values ----
     def set(self, values):
-        for name, value in values.items():
-            v = self.vars[name]
-            if v.type == "Real":
-                self.fmu.setReal([v.valueReference], [float(value)])
-            elif v.type == "Integer":
-                self.fmu.setInteger([v.valueReference], [int(value)])
-            else:
-                self.fmu.setBoolean([v.valueReference], [bool(value)])
+        set_values(self.fmu, self.vars, values)
 
     def get(self, names):
         return np.array(self.fmu.getReal([self.vars[n].valueReference for n in names]))

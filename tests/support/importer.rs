@@ -4,7 +4,7 @@
 //! Included with `#[path = "support/importer.rs"] mod importer;`; not every test uses every item.
 #![allow(dead_code)]
 
-use std::ffi::CString;
+use std::ffi::{CStr, CString};
 use std::sync::{Mutex, OnceLock};
 
 use fmi_sys::fmi2::*;
@@ -91,13 +91,19 @@ pub struct Fmu {
 }
 
 impl Fmu {
-    /// An instance of the interface `kind`; `logging_on` enables every log category.
-    pub fn of_type(name: &str, kind: fmi2Type, logging_on: bool) -> Fmu {
+    /// fmi2Instantiate with any GUID and fmuResourceLocation (None: NULL); None when it refuses.
+    pub fn try_instantiate(name: &str, kind: fmi2Type, guid: &str, resource_location: Option<&CStr>, logging_on: bool) -> Option<Fmu> {
         let callbacks = Box::new(callbacks());
         let c_name = CString::new(name).unwrap();
-        let c = fmi2Instantiate(c_name.as_ptr(), kind, guid().as_ptr(), std::ptr::null(), &*callbacks, 0, logging_on as i32);
-        assert!(!c.is_null(), "{name} instantiates: {}", log_text(name));
-        Fmu { c, name: name.into(), _callbacks: callbacks }
+        let c_guid = CString::new(guid).unwrap();
+        let location = resource_location.map_or(std::ptr::null(), CStr::as_ptr);
+        let c = fmi2Instantiate(c_name.as_ptr(), kind, c_guid.as_ptr(), location, &*callbacks, 0, logging_on as i32);
+        (!c.is_null()).then(|| Fmu { c, name: name.into(), _callbacks: callbacks })
+    }
+
+    /// An instance of the interface `kind`; `logging_on` enables every log category.
+    pub fn of_type(name: &str, kind: fmi2Type, logging_on: bool) -> Fmu {
+        Self::try_instantiate(name, kind, GUID, None, logging_on).unwrap_or_else(|| panic!("{name} instantiates: {}", log_text(name)))
     }
 
     /// A co-simulation instance; `logging_on` enables every log category.
