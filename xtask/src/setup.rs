@@ -83,8 +83,11 @@ pub fn ensure_venv() -> Result<PathBuf, String> {
     let venv = root().join("target/venv");
     let python = venv.join("bin/python");
     let requirements_path = root().join("python/requirements.txt");
-    let requirements = std::fs::read_to_string(&requirements_path)
-        .map_err(|e| format!("cannot read {}: {e}", requirements_path.display()))?;
+    // requirements.txt includes requirements-report.txt: a change of either reinstalls.
+    let mut requirements = String::new();
+    for path in [&requirements_path, &root().join("python/requirements-report.txt")] {
+        requirements += &std::fs::read_to_string(path).map_err(|e| format!("cannot read {}: {e}", path.display()))?;
+    }
     let stamp = venv.join("requirements.installed");
     if python.exists() && std::fs::read_to_string(&stamp).ok().as_deref() == Some(requirements.as_str()) {
         return Ok(python);

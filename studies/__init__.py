@@ -1,0 +1,1 @@
+"""Simulation 4 report studies through vehicle.fmu (fmpy + Dask). Run: python -m studies."""

@@ -1,0 +1,153 @@
+"""Sweeps on Dask: every case is one task, results are pandas tables cached on disk by case.
+
+    with Runner(fmu_path, cache_dir, scheduler=None) as runner:   # LocalCluster, 2 workers
+        frames = runner.run(cases, "figure 14")                    # list of DataFrames, case order
+
+- The cluster is a `dask.distributed.LocalCluster` on 127.0.0.1 (one single-threaded worker
+  process per core, at most `workers`), or the scheduler at `--scheduler tcp://HOST:PORT`.
+- Each task calls `studies.fmu.run_case(fmu_path, case)`; the worker process extracts the FMU once
+  (cache keyed by the FMU's path, mtime and size) and keeps it for every later task. The package's
+  code is shipped by value (cloudpickle), so an existing cluster needs fmpy, numpy and pandas but
+  not `studies`; its workers must see `fmu_path` (same machine or a shared file system).
+- The cache key is the SHA-256 of the case (JSON, sorted keys) and of the FMU's bytes: a re-run
+  simulates only the cases that changed, a rebuilt FMU invalidates everything.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import logging
+import json
+import os
+import pickle
+import time
+from pathlib import Path
+
+import pandas as pd
+
+from .fmu import run_case
+
+
+def _fmu_digest(path: str) -> str:
+    h = hashlib.sha256()
+    with open(path, "rb") as f:
+        for chunk in iter(lambda: f.read(1 << 20), b""):
+            h.update(chunk)
+    return h.hexdigest()
+
+
+def case_key(case: dict, fmu_digest: str) -> str:
+    text = json.dumps({"case": case, "fmu": fmu_digest}, sort_keys=True, default=float)
+    return hashlib.sha256(text.encode()).hexdigest()[:24]
+
+
+def _make_task():
+    """The task function. A closure, so that distributed's plain pickle refuses it and cloudpickle
+    ships it by value together with this package (registered below): the scheduler and workers of
+    an existing cluster do not need `studies` installed."""
+    def vehicle_case(fmu_path: str, case: dict) -> pd.DataFrame:
+        return run_case(fmu_path, case)
+    return vehicle_case
+
+
+class Runner:
+    """Runs lists of cases through Dask with an on-disk cache and a tqdm progress bar."""
+
+    def __init__(self, fmu_path, cache_dir, scheduler: str | None = None, workers: int | None = None,
+                 progress: bool = True, use_cache: bool = True):
+        self.fmu_path = str(Path(fmu_path).resolve())
+        self.cache_dir = Path(cache_dir)
+        self.scheduler = scheduler
+        self.workers = workers or max(1, min(2, os.cpu_count() or 1))
+        self.progress = progress
+        self.use_cache = use_cache
+        self.digest = _fmu_digest(self.fmu_path)
+        self.client = None
+        self.cluster = None
+        self.stats = {"simulated": 0, "cached": 0, "seconds": 0.0}
+
+    # -- cluster -------------------------------------------------------------------------
+    def _ensure_client(self):
+        if self.client is not None:
+            return self.client
+        import cloudpickle
+        from dask.distributed import Client, LocalCluster
+        import studies
+        # the tasks' code travels by value: workers (and the scheduler) of an existing cluster need
+        # fmpy, numpy and pandas, not this package
+        cloudpickle.register_pickle_by_value(studies)
+        if self.scheduler:
+            self.client = Client(self.scheduler, timeout="30s")
+        else:
+            self.cluster = LocalCluster(n_workers=self.workers, threads_per_worker=1, processes=True,
+                                        host="127.0.0.1", dashboard_address=None,
+                                        silence_logs=logging.ERROR)
+            self.client = Client(self.cluster)
+        return self.client
+
+    def close(self):
+        if self.client is not None:
+            self.client.close()
+            self.client = None
+        if self.cluster is not None:
+            self.cluster.close()
+            self.cluster = None
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, *exc):
+        self.close()
+
+    # -- cache -----------------------------------------------------------------------------
+    def _path(self, case):
+        key = case_key(case, self.digest)
+        return self.cache_dir / case["kind"] / f"{key}.pkl"
+
+    def _load(self, path):
+        try:
+            with open(path, "rb") as f:
+                return pickle.load(f)
+        except (OSError, pickle.UnpicklingError, EOFError):
+            return None
+
+    def _store(self, path, frame):
+        path.parent.mkdir(parents=True, exist_ok=True)
+        tmp = path.with_suffix(f".tmp{os.getpid()}")
+        with open(tmp, "wb") as f:
+            pickle.dump(frame, f, protocol=pickle.HIGHEST_PROTOCOL)
+        os.replace(tmp, path)
+
+    # -- running ---------------------------------------------------------------------------
+    def run(self, cases: list[dict], label: str = "sweep") -> list[pd.DataFrame]:
+        """The result table of every case, in the order of `cases`."""
+        start = time.perf_counter()
+        results: list = [None] * len(cases)
+        todo = []
+        for i, case in enumerate(cases):
+            path = self._path(case)
+            frame = self._load(path) if self.use_cache else None
+            if frame is not None:
+                results[i] = frame
+            else:
+                todo.append((i, case, path))
+        self.stats["cached"] += len(cases) - len(todo)
+        if todo:
+            from dask.distributed import as_completed
+            from tqdm import tqdm
+            client = self._ensure_client()
+            futures = client.map(_make_task(), [self.fmu_path] * len(todo), [c for _, c, _ in todo],
+                                 pure=False)
+            index = {f.key: n for n, f in enumerate(futures)}
+            bar = tqdm(total=len(cases), initial=len(cases) - len(todo), desc=f"{label:>22}",
+                       unit="case", disable=not self.progress, leave=True, dynamic_ncols=True)
+            for fut in as_completed(futures):
+                i, _, path = todo[index[fut.key]]
+                frame = fut.result()
+                self._store(path, frame)
+                results[i] = frame
+                bar.update(1)
+            bar.close()
+            self.stats["simulated"] += len(todo)
+        self.stats["seconds"] += time.perf_counter() - start
+        return results
