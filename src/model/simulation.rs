@@ -1,7 +1,7 @@
 //! A running simulation: the state, the time, and the step over one communication interval,
 //! subdivided internally and split at the maneuver's kinks (SPEC §2, §5, §8).
 
-use super::analysis::{self, Handling};
+use super::analysis::{self, Handling, LinearSystem};
 use super::equations::{State, Vehicle, P, PHI, PSI, R, V, X, Y};
 use super::equations::AxleForces;
 use super::integration::{advance_steer, rk4_step_from, Augmented, Discretization, Heading, Trig, MAX_EXACT_STEP, MAX_RK4_STEP};
@@ -29,6 +29,38 @@ pub enum StepError {
         /// The end of the step that failed, s.
         step_end: f64,
     },
+}
+
+/// A memo of a function of the speed u for the last two speeds (a master may alternate two).
+#[derive(Clone, Copy, Debug)]
+struct SpeedMemo<T: Copy> {
+    slots: [Option<(f64, T)>; 2],
+}
+
+impl<T: Copy> SpeedMemo<T> {
+    const EMPTY: Self = Self { slots: [None, None] };
+
+    /// The value at u: remembered, or computed by `compute` (and remembered).
+    #[inline]
+    fn get(&mut self, u: f64, compute: impl FnOnce() -> T) -> T {
+        for (speed, value) in self.slots.iter().flatten() {
+            if same(*speed, u) {
+                return *value;
+            }
+        }
+        let value = compute();
+        self.slots = [Some((u, value)), self.slots[0]];
+        value
+    }
+
+    /// The entries whose value `keep` accepts.
+    fn retain(&mut self, mut keep: impl FnMut(f64, &T) -> bool) {
+        for slot in &mut self.slots {
+            if slot.as_ref().is_some_and(|(u, value)| !keep(*u, value)) {
+                *slot = None;
+            }
+        }
+    }
 }
 
 /// Quantities that depend on the speed only, recomputed when u changes.
@@ -150,13 +182,15 @@ pub struct Simulation {
     /// end of a communication step), so a run at a fixed step never recomputes an exponential.
     /// The pieces of a step split at a kink only ever replace slot 1.
     discretizations: [Option<Discretization>; 2],
-    speed_dependent: Option<SpeedDependent>,
+    speed_dependent: SpeedMemo<SpeedDependent>,
     memos: Memos,
     /// The evaluation at the current time and state for the last inputs asked for; None after
     /// any change of the time or state.
     current: Option<Evaluation>,
-    /// (u, Frobenius norm of the linear system's F at u).
-    linear_norm: Option<(f64, f64)>,
+    /// The linear system at u.
+    systems: SpeedMemo<LinearSystem>,
+    /// The Frobenius norm of the linear system's F at u.
+    linear_norms: SpeedMemo<f64>,
     /// (u, the augmented system at u) for the pieces of steps split at a kink.
     augmented: Option<(f64, Augmented)>,
 }
@@ -172,31 +206,67 @@ impl Simulation {
             state: State::zeros(),
             time: start_time,
             discretizations: [None, None],
-            speed_dependent: None,
+            speed_dependent: SpeedMemo::EMPTY,
             memos: Memos::new(),
             current: None,
-            linear_norm: None,
+            systems: SpeedMemo::EMPTY,
+            linear_norms: SpeedMemo::EMPTY,
             augmented: None,
         })
     }
 
     /// Replaces the parameters, keeping the state and time (a tunable change between steps).
-    /// Setting the same values again changes nothing; the exact discretizations and the
-    /// eigenvalues are kept while the linear system they come from is unchanged (a parameter
-    /// the dynamics do not see, such as the maneuver's), so they are recomputed at most once.
+    /// Setting the same values again changes nothing; the exact discretizations, the
+    /// eigenvalues and the other speed-dependent caches are kept while the linear system they
+    /// come from is unchanged (a parameter the dynamics do not see, such as the maneuver's), so a
+    /// change costs at most one new exponential.
     pub fn set_parameters(&mut self, params: &Parameters) -> Result<(), RuleViolation> {
         if params == self.vehicle.params() {
             return Ok(());
         }
-        let mut fresh = Self::new(params, self.time)?;
-        fresh.state = self.state;
-        let unchanged = |u: f64| analysis::linear_system(&fresh.vehicle, u) == analysis::linear_system(&self.vehicle, u);
-        let kept = self.discretizations.map(|d| d.filter(|d| unchanged(d.key().1)));
-        let speed_dependent = self.speed_dependent.filter(|s| fresh.handling == self.handling && unchanged(s.u));
-        fresh.discretizations = kept;
-        fresh.speed_dependent = speed_dependent;
-        *self = fresh;
+        let vehicle = Vehicle::new(params)?;
+        let handling = Handling::new(&vehicle);
+        // The speeds the caches hold, and whether the linear system at each is unchanged.
+        let mut held = [f64::NAN; 7];
+        let speeds = self.discretizations.iter().flatten().map(|d| d.key().1);
+        let speeds = speeds.chain(self.speed_dependent.slots.iter().flatten().map(|(u, _)| *u));
+        let speeds = speeds.chain(self.linear_norms.slots.iter().flatten().map(|(u, _)| *u));
+        for (slot, u) in held.iter_mut().zip(speeds.chain(self.augmented.as_ref().map(|(u, _)| *u))) {
+            *slot = u;
+        }
+        let mut verdicts: [Option<(f64, bool)>; 7] = [None; 7];
+        for (i, &u) in held.iter().enumerate() {
+            if !u.is_nan() && !held[..i].iter().any(|&v| same(v, u)) {
+                let old = self.linear_system_at(u);
+                verdicts[i] = Some((u, analysis::linear_system(&vehicle, u) == old));
+            }
+        }
+        let speeds = verdicts;
+        let unchanged = |u: f64| speeds.iter().flatten().any(|&(speed, same_system)| same(speed, u) && same_system);
+        for slot in &mut self.discretizations {
+            if slot.as_ref().is_some_and(|d| !unchanged(d.key().1)) {
+                *slot = None;
+            }
+        }
+        let same_handling = handling == self.handling;
+        self.speed_dependent.retain(|u, _| same_handling && unchanged(u));
+        self.linear_norms.retain(|u, _| unchanged(u));
+        self.systems = SpeedMemo::EMPTY;
+        if self.augmented.as_ref().is_some_and(|(u, _)| !unchanged(*u)) {
+            self.augmented = None;
+        }
+        self.signal = ManeuverSignal::new(params);
+        self.handling = handling;
+        self.vehicle = vehicle;
+        self.memos = Memos::new();
+        self.current = None;
         Ok(())
+    }
+
+    /// `analysis::linear_system(vehicle, u)`, remembered for the last two speeds.
+    fn linear_system_at(&mut self, u: f64) -> LinearSystem {
+        let vehicle = &self.vehicle;
+        self.systems.get(u, || analysis::linear_system(vehicle, u))
     }
 
     /// The vehicle being simulated.
@@ -249,14 +319,11 @@ impl Simulation {
     /// The Frobenius norm of the linear system's state matrix F at speed u
     /// (`analysis::linear_system(vehicle, u).f.norm()`), remembered for the last u.
     pub fn linear_system_norm(&mut self, u: f64) -> f64 {
-        match self.linear_norm {
-            Some((speed, norm)) if same(speed, u) => norm,
-            _ => {
-                let norm = analysis::linear_system(&self.vehicle, u).f.norm();
-                self.linear_norm = Some((u, norm));
-                norm
-            }
+        if let Some(norm) = self.linear_norms.slots.iter().flatten().find_map(|&(speed, norm)| same(speed, u).then_some(norm)) {
+            return norm;
         }
+        let norm = self.linear_system_at(u).f.norm();
+        self.linear_norms.get(u, || norm)
     }
 
     /// The first kink of the maneuver strictly after t: a time event for an importer's integrator.
@@ -394,7 +461,7 @@ impl Simulation {
     /// exponential for its odd length); false when the piece is too long for the series.
     fn advance_piece(&mut self, segment: &Segment, start: f64, tau: f64, constant_steer: f64, u: f64) -> bool {
         if !self.augmented.as_ref().is_some_and(|(speed, _)| same(*speed, u)) {
-            self.augmented = Some((u, Augmented::new(&analysis::linear_system(&self.vehicle, u))));
+            self.augmented = Some((u, Augmented::new(&self.linear_system_at(u))));
         }
         let Self { augmented, state, memos, .. } = self;
         let augmented = &augmented.as_ref().expect("built above").1;
@@ -417,7 +484,7 @@ impl Simulation {
         if let Some(slot) = self.discretizations.iter().position(|d| d.as_ref().is_some_and(|d| d.serves(step, u))) {
             return slot;
         }
-        let fresh = Some(Discretization::new(&analysis::linear_system(&self.vehicle, u), step, u));
+        let fresh = Some(Discretization::new(&self.linear_system_at(u), step, u));
         if split {
             self.discretizations[1] = fresh;
             1
@@ -428,18 +495,12 @@ impl Simulation {
     }
 
     fn speed_dependent(&mut self, u: f64) -> SpeedDependent {
-        match self.speed_dependent {
-            Some(cached) if cached.u == u => cached,
-            _ => {
-                let fresh = SpeedDependent {
-                    u,
-                    yaw_gain_ss: self.handling.yaw_gain_ss(u),
-                    max_eig_real: analysis::max_eigenvalue_real_part(&self.vehicle, u),
-                };
-                self.speed_dependent = Some(fresh);
-                fresh
-            }
-        }
+        let (handling, vehicle) = (&self.handling, &self.vehicle);
+        self.speed_dependent.get(u, || SpeedDependent {
+            u,
+            yaw_gain_ss: handling.yaw_gain_ss(u),
+            max_eig_real: analysis::max_eigenvalue_real_part(vehicle, u),
+        })
     }
 
     /// The out-of-range conditions at the current time and state (the `diagnostics` of
