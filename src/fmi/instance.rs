@@ -5,7 +5,7 @@
 use std::path::PathBuf;
 
 use crate::model::integration::{MAX_EXACT_STEP, MAX_RK4_STEP};
-use crate::model::{analysis, jacobian};
+use crate::model::jacobian;
 use crate::model::outputs::{Diagnostics, Outputs};
 use crate::model::parameters::{LoadTransfer, ManeuverKind, Parameters};
 use crate::model::simulation::{Inputs, Simulation, StepError};
@@ -309,7 +309,9 @@ impl Instance {
     }
 
     /// The outputs at the current time, computed once after each change.
-    fn current_outputs(&mut self) -> FmiResult<Outputs> {
+    /// The outputs at the current time, computed once after each change; by reference, since a
+    /// read of one value need not copy all of them.
+    fn current_outputs(&mut self) -> FmiResult<&Outputs> {
         if self.outputs.is_none() {
             let inputs = self.settings.inputs;
             let outputs = match (&mut self.simulation, self.parameters_changed) {
@@ -332,7 +334,7 @@ impl Instance {
             }
             self.outputs = Some(outputs);
         }
-        Ok(*self.outputs.as_ref().expect("computed above"))
+        Ok(self.outputs.as_ref().expect("computed above"))
     }
 
     /// Logs each out-of-range condition of SPEC §8 the first time it occurs. Only the
@@ -402,7 +404,7 @@ impl Instance {
                 }
                 value
             }
-            Binding::Output(which) => output_value(&self.current_outputs()?, which),
+            Binding::Output(which) => output_value(self.current_outputs()?, which),
             Binding::Derivative(state) => {
                 let inputs = self.settings.inputs;
                 let value = self.simulation()?.derivative(inputs)[state_index(state)];

@@ -238,8 +238,8 @@ impl Augmented {
     pub fn new(system: &LinearSystem) -> Self {
         let mut rows = [[0.0; N_AUGMENTED]; N_AUGMENTED];
         for (i, row) in rows.iter_mut().enumerate().take(N_LINEAR) {
-            for j in 0..N_LINEAR {
-                row[j] = system.f[(i, j)];
+            for (j, a) in row.iter_mut().enumerate().take(N_LINEAR) {
+                *a = system.f[(i, j)];
             }
             // δ = affine + sine drives the vehicle through G.
             row[N_LINEAR] = system.g[i];
@@ -305,6 +305,7 @@ pub fn rk4_step(vehicle: &Vehicle, z: &mut State, t: f64, h: f64, u: f64, steer:
 /// the steer at the midpoint and end given; the stages' sin ψ and cos ψ come from `start` by
 /// angle addition.
 #[inline]
+#[allow(clippy::too_many_arguments)]
 pub fn rk4_step_from(vehicle: &Vehicle, z: &mut State, h: f64, u: f64, k1: &State, start: &Heading, steer_mid: f64, steer_end: f64) {
     let f = |state: &State, delta: f64| {
         let (sin_psi, cos_psi) = start.near(state[PSI]);

@@ -178,9 +178,10 @@ pub struct Simulation {
     signal: ManeuverSignal,
     state: State,
     time: f64,
-    /// Two exact discretizations: the regular internal step and the last odd one (a kink or the
-    /// end of a communication step), so a run at a fixed step never recomputes an exponential.
-    /// The pieces of a step split at a kink only ever replace slot 1.
+    /// Two exact discretizations: the regular internal step and the last odd one (the end of a
+    /// communication step), so a run at a fixed step never recomputes an exponential. The pieces
+    /// of a step split at a kink take the series of `augmented` instead; one too long for it
+    /// only ever replaces slot 1.
     discretizations: [Option<Discretization>; 2],
     speed_dependent: SpeedMemo<SpeedDependent>,
     memos: Memos,
@@ -241,8 +242,7 @@ impl Simulation {
                 verdicts[i] = Some((u, analysis::linear_system(&vehicle, u) == old));
             }
         }
-        let speeds = verdicts;
-        let unchanged = |u: f64| speeds.iter().flatten().any(|&(speed, same_system)| same(speed, u) && same_system);
+        let unchanged = |u: f64| verdicts.iter().flatten().any(|&(speed, same_system)| same(speed, u) && same_system);
         for slot in &mut self.discretizations {
             if slot.as_ref().is_some_and(|d| !unchanged(d.key().1)) {
                 *slot = None;
@@ -317,7 +317,7 @@ impl Simulation {
     }
 
     /// The Frobenius norm of the linear system's state matrix F at speed u
-    /// (`analysis::linear_system(vehicle, u).f.norm()`), remembered for the last u.
+    /// (`analysis::linear_system(vehicle, u).f.norm()`), remembered for the last two speeds.
     pub fn linear_system_norm(&mut self, u: f64) -> f64 {
         if let Some(norm) = self.linear_norms.slots.iter().flatten().find_map(|&(speed, norm)| same(speed, u).then_some(norm)) {
             return norm;

@@ -4,10 +4,13 @@
 //! - `model-description`: regenerate the checked-in `modelDescription/modelDescription.xml`.
 //! - `test`: every test (Rust unit and FMI tests, the packaged FMU through fmpy, `fmpy validate`).
 //! - `demo`: build the FMU, run the report's maneuver through fmpy, plot it, print the gain table.
+//! - `bench`: every benchmark (criterion, the C ABI, fmpy against a trivial FMU) into
+//!   `target/bench/summary.md`.
 //! - `report`: regenerate the Simulation 4 report's figures and tables through the FMU (Dask sweeps).
 //! - `fuzz [seconds]`: run each cargo-fuzz target for that long (default 60); findings become
 //!   regression inputs that `cargo test` replays.
 
+mod bench;
 mod fuzz;
 mod package;
 mod report;
@@ -19,7 +22,7 @@ use std::process::{Command, ExitCode};
 /// A task's failure, printed before a non-zero exit.
 type TaskResult = Result<(), String>;
 
-const USAGE: &str = "usage: cargo xtask <fmu | model-description | test | demo | report [--only part1|part2|part3|beyond] [--scheduler tcp://HOST:PORT] | fuzz [seconds]>";
+const USAGE: &str = "usage: cargo xtask <fmu | model-description | test | demo | bench | report [--only part1|part2|part3|beyond] [--scheduler tcp://HOST:PORT] | fuzz [seconds]>";
 
 fn main() -> ExitCode {
     let args: Vec<String> = std::env::args().skip(1).collect();
@@ -28,6 +31,7 @@ fn main() -> ExitCode {
         Some("model-description") => model_description(),
         Some("test") => test(),
         Some("demo") => demo(&args[1..]),
+        Some("bench") => bench::bench(),
         Some("report") => report::report(&args[1..]),
         Some("fuzz") => fuzz::fuzz(args.get(1).and_then(|s| s.parse().ok()).unwrap_or(60)),
         _ => Err(USAGE.to_string()),
